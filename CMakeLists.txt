@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.16)
+
+# The version is defined once, in include/hotrack/version.h; CMake reads it from there.
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/include/hotrack/version.h" _hotrack_version_lines
+     REGEX "^#define HOTRACK_VERSION_(MAJOR|MINOR|PATCH) [0-9]+$")
+foreach(_line IN LISTS _hotrack_version_lines)
+  if(_line MATCHES "^#define HOTRACK_VERSION_(MAJOR|MINOR|PATCH) ([0-9]+)$")
+    set(_hotrack_${CMAKE_MATCH_1} ${CMAKE_MATCH_2})
+  endif()
+endforeach()
+project(hotrack
+  VERSION ${_hotrack_MAJOR}.${_hotrack_MINOR}.${_hotrack_PATCH}
+  DESCRIPTION "Real-time joint tracking of a hand and a rigid object from RGB-D"
+  LANGUAGES CXX)
+
+set(HOTRACK_IS_TOP_LEVEL OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(HOTRACK_IS_TOP_LEVEL ON)
+endif()
+
+option(HOTRACK_BUILD_TESTS "Build the test suite" ${HOTRACK_IS_TOP_LEVEL})
+option(HOTRACK_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" ${HOTRACK_IS_TOP_LEVEL})
+option(HOTRACK_BUILD_TOOLS "Build the hotrack command-line tool" ${HOTRACK_IS_TOP_LEVEL})
+option(HOTRACK_BUILD_EXAMPLES "Build the examples" ${HOTRACK_IS_TOP_LEVEL})
+option(HOTRACK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HOTRACK_CLANG_TIDY "Run clang-tidy on the library sources when it is found" OFF)
+
+if(HOTRACK_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(HotrackCompilerOptions)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(Threads REQUIRED)
+
+add_subdirectory(src)
+
+if(HOTRACK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HOTRACK_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+if(HOTRACK_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()

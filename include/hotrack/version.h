@@ -1,0 +1,26 @@
+// hotrack/version.h — the library version, defined once; CMake reads it from here.
+#pragma once
+
+#include <string>
+
+#include "hotrack/export.h"
+
+#define HOTRACK_VERSION_MAJOR 0
+#define HOTRACK_VERSION_MINOR 1
+#define HOTRACK_VERSION_PATCH 0
+#define HOTRACK_VERSION_STRING "0.1.0"
+
+// Every public name lives in an inline namespace named after the major version, so that
+// a program compiled against one major version's headers and linked against another's
+// library fails at link time instead of misbehaving at run time.
+#define HOTRACK_ABI_NAMESPACE v0
+
+namespace hotrack {
+inline namespace HOTRACK_ABI_NAMESPACE {
+
+/// The version of the library that is linked, "MAJOR.MINOR.PATCH". Compare with
+/// HOTRACK_VERSION_STRING (the headers you compiled against) to detect a mismatch.
+HOTRACK_EXPORT std::string versionString();
+
+}  // namespace HOTRACK_ABI_NAMESPACE
+}  // namespace hotrack

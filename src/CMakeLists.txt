@@ -1,0 +1,94 @@
+include(GenerateExportHeader)
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# Library modules: one folder each. A module's sources are every .cc file in it,
+# so adding a file to a module needs no edit here.
+set(HOTRACK_MODULES core io eval model)
+set(HOTRACK_SOURCES "")
+foreach(module IN LISTS HOTRACK_MODULES)
+  file(GLOB _module_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cc")
+  list(APPEND HOTRACK_SOURCES ${_module_sources})
+endforeach()
+
+# Every source is compiled once, position independent, into an object library; the
+# shared library (the product) and a static archive (for tests of private code,
+# whose symbols the shared library hides) are both linked from those objects.
+add_library(hotrack_objects OBJECT ${HOTRACK_SOURCES})
+set_target_properties(hotrack_objects PROPERTIES
+  POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+target_compile_definitions(hotrack_objects PRIVATE hotrack_EXPORTS)
+target_include_directories(hotrack_objects
+  PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  PRIVATE
+    ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(hotrack_objects
+  PUBLIC Eigen3::Eigen opencv_core
+  PRIVATE opencv_imgproc opencv_imgcodecs Threads::Threads hotrack_warnings)
+if(HOTRACK_CLANG_TIDY_COMMAND)
+  set_target_properties(hotrack_objects PROPERTIES CXX_CLANG_TIDY "${HOTRACK_CLANG_TIDY_COMMAND}")
+endif()
+
+add_library(hotrack SHARED $<TARGET_OBJECTS:hotrack_objects>)
+add_library(hotrack::hotrack ALIAS hotrack)
+set_target_properties(hotrack PROPERTIES
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON
+  EXPORT_NAME hotrack
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+target_include_directories(hotrack PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(hotrack PUBLIC cxx_std_17)
+target_link_libraries(hotrack
+  PUBLIC Eigen3::Eigen opencv_core
+  PRIVATE opencv_imgproc opencv_imgcodecs Threads::Threads)
+
+generate_export_header(hotrack
+  BASE_NAME HOTRACK
+  EXPORT_FILE_NAME ${PROJECT_BINARY_DIR}/include/hotrack/export.h)
+
+# The public headers alone (no library), for code that may link either library.
+add_library(hotrack_headers INTERFACE)
+target_include_directories(hotrack_headers INTERFACE
+  ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include)
+target_link_libraries(hotrack_headers INTERFACE Eigen3::Eigen opencv_core)
+
+# The static twin: same objects, every symbol reachable. Tests of private code link it.
+add_library(hotrack_internal STATIC $<TARGET_OBJECTS:hotrack_objects>)
+target_include_directories(hotrack_internal PUBLIC
+  ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(hotrack_internal PUBLIC
+  Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads)
+
+if(HOTRACK_BUILD_TOOLS)
+  add_subdirectory(cli)
+endif()
+
+# ---- install and package ----
+install(TARGETS hotrack EXPORT hotrackTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/hotrack DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_BINARY_DIR}/include/hotrack/export.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hotrack)
+install(EXPORT hotrackTargets
+  NAMESPACE hotrack::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hotrack)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/hotrackConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/hotrackConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hotrack)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/hotrackConfigVersion.cmake
+  VERSION ${PROJECT_VERSION}
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/hotrackConfig.cmake ${PROJECT_BINARY_DIR}/hotrackConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hotrack)

@@ -1,0 +1,40 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# hotrack_add_module_tests(<module> LINK <target>): one executable per tests/<module>/*_test.cc,
+# each gtest case registered with ctest as "<module>/<Suite>.<Case>".
+# LINK hotrack          — the shared library, public API only (proves the exports);
+# LINK hotrack_internal — the static twin, for tests of private code under src/.
+function(hotrack_add_module_tests module)
+  cmake_parse_arguments(ARG "" "LINK" "LABELS" ${ARGN})
+  file(GLOB _tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc")
+  foreach(_src IN LISTS _tests)
+    get_filename_component(_name ${_src} NAME_WE)
+    set(_target ${module}_${_name})
+    add_executable(${_target} ${_src})
+    target_link_libraries(${_target} PRIVATE hotrack_test_support ${ARG_LINK} GTest::gtest_main
+                                             GTest::gmock hotrack_warnings)
+    set_target_properties(${_target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+    gtest_discover_tests(${_target}
+      TEST_PREFIX "${module}/"
+      DISCOVERY_MODE PRE_TEST
+      DISCOVERY_TIMEOUT 60
+      PROPERTIES LABELS "${module};${ARG_LABELS}")
+  endforeach()
+endfunction()
+
+# Helpers shared by tests (temporary directories, small synthetic sequences).
+add_library(hotrack_test_support STATIC support/test_support.cc)
+target_include_directories(hotrack_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hotrack_test_support PUBLIC hotrack_headers opencv_imgcodecs)
+target_compile_definitions(hotrack_test_support PUBLIC
+  HOTRACK_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  HOTRACK_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+foreach(module core io eval model cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
+
+add_subdirectory(packaging)
