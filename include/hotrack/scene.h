@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -20,6 +21,32 @@ enum class HandSide { kLeft, kRight };
 HOTRACK_EXPORT const char* handSideName(HandSide side);
 /// Parses "left" or "right"; anything else is an error naming the text.
 HOTRACK_EXPORT Expected<HandSide> parseHandSide(const std::string& text);
+
+/// Per-pixel and per-Gaussian class labels; the values are those of labels/*.png in the
+/// sequence format.
+enum class PartLabel : std::uint8_t {
+  kBackground = 0,
+  kArm = 1,
+  kPalm = 2,
+  kThumb = 3,
+  kIndex = 4,
+  kMiddle = 5,
+  kRing = 6,
+  kLittle = 7,
+  kObject = 8,
+};
+inline constexpr int kNumPartLabels = 9;
+
+/// "background", "arm", "palm", "thumb", "index", "middle", "ring", "little" or "object".
+HOTRACK_EXPORT const char* partLabelName(PartLabel label);
+
+/// An unnormalised isotropic 3D Gaussian w·exp(−|x−mean|² / (2σ²)), the building block of
+/// every model and data mixture (§5). Millimetres.
+struct IsotropicGaussian {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  double sigma = 1.0;   ///< standard deviation in mm; > 0
+  double weight = 1.0;  ///< mixture weight; >= 0
+};
 
 enum class ObjectShape { kNone, kBox, kCylinder, kSphere };
 

@@ -13,6 +13,21 @@ Expected<HandSide> parseHandSide(const std::string& text) {
   return invalidArgument("hand side '" + text + "' is neither 'left' nor 'right'");
 }
 
+const char* partLabelName(PartLabel label) {
+  switch (label) {
+    case PartLabel::kBackground: return "background";
+    case PartLabel::kArm: return "arm";
+    case PartLabel::kPalm: return "palm";
+    case PartLabel::kThumb: return "thumb";
+    case PartLabel::kIndex: return "index";
+    case PartLabel::kMiddle: return "middle";
+    case PartLabel::kRing: return "ring";
+    case PartLabel::kLittle: return "little";
+    case PartLabel::kObject: return "object";
+  }
+  return "unknown";
+}
+
 const char* objectShapeName(ObjectShape shape) {
   switch (shape) {
     case ObjectShape::kNone: return "none";
