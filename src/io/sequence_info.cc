@@ -1,0 +1,279 @@
+// sequence.yaml: reading with validation that names the key, and writing.
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include <opencv2/core.hpp>
+
+#include "hotrack/sequence.h"
+
+namespace fs = std::filesystem;
+
+namespace hotrack {
+inline namespace HOTRACK_ABI_NAMESPACE {
+
+namespace {
+
+std::string numberText(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+// Reads typed values out of a FileStorage tree; each error names the file and the dotted key.
+class YamlReader {
+ public:
+  explicit YamlReader(std::string file) : file_(std::move(file)) {}
+
+  Status error(const std::string& key, const std::string& what) const {
+    return parseError(file_ + ": key '" + key + "' " + what);
+  }
+
+  Status node(const cv::FileNode& parent, const char* name, const std::string& key, bool required,
+              cv::FileNode* out) const {
+    *out = parent.isMap() ? parent[name] : cv::FileNode();
+    if (out->isNone() && required) return error(key, "is missing");
+    return Status();
+  }
+
+  Status integer(const cv::FileNode& n, const std::string& key, int* out) const {
+    if (n.isInt()) {
+      *out = static_cast<int>(n);
+      return Status();
+    }
+    if (n.isReal()) {
+      const double v = static_cast<double>(n);
+      if (v == std::floor(v) && std::abs(v) < 2e9) {
+        *out = static_cast<int>(v);
+        return Status();
+      }
+    }
+    return error(key, "must be an integer");
+  }
+
+  Status real(const cv::FileNode& n, const std::string& key, double* out) const {
+    if (!n.isInt() && !n.isReal()) return error(key, "must be a number");
+    *out = static_cast<double>(n);
+    if (!std::isfinite(*out)) return error(key, "must be a finite number");
+    return Status();
+  }
+
+  Status string(const cv::FileNode& n, const std::string& key, std::string* out) const {
+    if (!n.isString()) return error(key, "must be a string");
+    *out = static_cast<std::string>(n);
+    return Status();
+  }
+
+  // A sequence of exactly `count` numbers.
+  Status reals(const cv::FileNode& n, const std::string& key, int count, double* out) const {
+    if (!n.isSeq()) return error(key, "must be a sequence of " + std::to_string(count) + " numbers");
+    if (static_cast<int>(n.size()) != count)
+      return error(key, "has " + std::to_string(n.size()) + " values, expected " +
+                            std::to_string(count));
+    for (int i = 0; i < count; ++i) {
+      HOTRACK_RETURN_IF_ERROR(real(n[i], key + "[" + std::to_string(i) + "]", &out[i]));
+    }
+    return Status();
+  }
+
+ private:
+  std::string file_;
+};
+
+Status readInfo(const cv::FileStorage& storage, const YamlReader& yaml, SequenceInfo* info) {
+  const cv::FileNode root = storage.root();
+  if (!root.isMap()) return yaml.error("(root)", "must be a map of keys");
+  cv::FileNode n;
+
+  HOTRACK_RETURN_IF_ERROR(yaml.node(root, "format_version", "format_version", true, &n));
+  HOTRACK_RETURN_IF_ERROR(yaml.integer(n, "format_version", &info->format_version));
+  if (info->format_version != 1)
+    return yaml.error("format_version",
+                      "is " + std::to_string(info->format_version) +
+                          ": this library reads format_version 1 only");
+
+  HOTRACK_RETURN_IF_ERROR(yaml.node(root, "fps", "fps", true, &n));
+  HOTRACK_RETURN_IF_ERROR(yaml.real(n, "fps", &info->fps));
+  HOTRACK_RETURN_IF_ERROR(yaml.node(root, "depth_scale_mm", "depth_scale_mm", true, &n));
+  HOTRACK_RETURN_IF_ERROR(yaml.real(n, "depth_scale_mm", &info->depth_scale_mm));
+
+  cv::FileNode camera;
+  HOTRACK_RETURN_IF_ERROR(yaml.node(root, "camera", "camera", true, &camera));
+  if (!camera.isMap()) return yaml.error("camera", "must be a map");
+  struct IntKey {
+    const char* name;
+    int* value;
+  } int_keys[] = {{"width", &info->camera.width}, {"height", &info->camera.height}};
+  for (const IntKey& k : int_keys) {
+    const std::string key = std::string("camera.") + k.name;
+    HOTRACK_RETURN_IF_ERROR(yaml.node(camera, k.name, key, true, &n));
+    HOTRACK_RETURN_IF_ERROR(yaml.integer(n, key, k.value));
+  }
+  struct RealKey {
+    const char* name;
+    double* value;
+  } real_keys[] = {{"fx", &info->camera.fx},
+                   {"fy", &info->camera.fy},
+                   {"cx", &info->camera.cx},
+                   {"cy", &info->camera.cy}};
+  for (const RealKey& k : real_keys) {
+    const std::string key = std::string("camera.") + k.name;
+    HOTRACK_RETURN_IF_ERROR(yaml.node(camera, k.name, key, true, &n));
+    HOTRACK_RETURN_IF_ERROR(yaml.real(n, key, k.value));
+  }
+
+  cv::FileNode hand;
+  HOTRACK_RETURN_IF_ERROR(yaml.node(root, "hand", "hand", true, &hand));
+  if (!hand.isMap()) return yaml.error("hand", "must be a map");
+  std::string text;
+  HOTRACK_RETURN_IF_ERROR(yaml.node(hand, "side", "hand.side", true, &n));
+  HOTRACK_RETURN_IF_ERROR(yaml.string(n, "hand.side", &text));
+  auto side = parseHandSide(text);
+  if (!side) return yaml.error("hand.side", "is '" + text + "': must be 'left' or 'right'");
+  info->hand_side = *side;
+  HOTRACK_RETURN_IF_ERROR(yaml.node(hand, "scale", "hand.scale", false, &n));
+  if (!n.isNone()) HOTRACK_RETURN_IF_ERROR(yaml.real(n, "hand.scale", &info->hand_scale));
+
+  cv::FileNode object;
+  HOTRACK_RETURN_IF_ERROR(yaml.node(root, "object", "object", false, &object));
+  if (!object.isNone()) {
+    if (!object.isMap()) return yaml.error("object", "must be a map");
+    HOTRACK_RETURN_IF_ERROR(yaml.node(object, "shape", "object.shape", false, &n));
+    if (!n.isNone()) {
+      HOTRACK_RETURN_IF_ERROR(yaml.string(n, "object.shape", &text));
+      auto shape = parseObjectShape(text);
+      if (!shape)
+        return yaml.error("object.shape", "is '" + text + "': must be box, cylinder or sphere");
+      info->object.shape = *shape;
+      if (info->object.sizeCount() > 0) {
+        HOTRACK_RETURN_IF_ERROR(yaml.node(object, "size_mm", "object.size_mm", true, &n));
+        HOTRACK_RETURN_IF_ERROR(
+            yaml.reals(n, "object.size_mm", info->object.sizeCount(), info->object.size_mm.data()));
+      }
+    }
+    cv::FileNode low, high;
+    HOTRACK_RETURN_IF_ERROR(yaml.node(object, "hsv_low", "object.hsv_low", false, &low));
+    HOTRACK_RETURN_IF_ERROR(yaml.node(object, "hsv_high", "object.hsv_high", false, &high));
+    if (low.isNone() != high.isNone())
+      return yaml.error(low.isNone() ? "object.hsv_low" : "object.hsv_high",
+                        "is missing: give both hsv_low and hsv_high or neither");
+    if (!low.isNone()) {
+      info->has_hsv = true;
+      for (auto [node, key, values] : {std::make_tuple(low, "object.hsv_low", &info->hsv_low),
+                                       std::make_tuple(high, "object.hsv_high", &info->hsv_high)}) {
+        double v[3];
+        HOTRACK_RETURN_IF_ERROR(yaml.reals(node, key, 3, v));
+        for (int i = 0; i < 3; ++i) {
+          if (v[i] != std::floor(v[i]))
+            return yaml.error(std::string(key) + "[" + std::to_string(i) + "]",
+                              "must be an integer");
+          (*values)[i] = static_cast<int>(v[i]);
+        }
+      }
+    }
+  }
+
+  HOTRACK_RETURN_IF_ERROR(yaml.node(root, "frames", "frames", true, &n));
+  HOTRACK_RETURN_IF_ERROR(yaml.integer(n, "frames", &info->frames));
+  return Status();
+}
+
+}  // namespace
+
+Status SequenceInfo::validate() const {
+  if (format_version != 1)
+    return invalidArgument("format_version = " + std::to_string(format_version) + ": must be 1");
+  if (!std::isfinite(fps) || fps <= 0 || fps > 10000)
+    return invalidArgument("fps = " + numberText(fps) + ": must be in (0, 10000]");
+  if (!std::isfinite(depth_scale_mm) || depth_scale_mm <= 0 || depth_scale_mm > 100)
+    return invalidArgument("depth_scale_mm = " + numberText(depth_scale_mm) +
+                           ": must be in (0, 100]");
+  HOTRACK_RETURN_IF_ERROR(camera.validate());
+  if (!std::isfinite(hand_scale) || hand_scale < 0.3 || hand_scale > 3)
+    return invalidArgument("hand.scale = " + numberText(hand_scale) + ": must be in [0.3, 3]");
+  HOTRACK_RETURN_IF_ERROR(object.validate());
+  if (has_hsv) {
+    const int max_value[3] = {179, 255, 255};
+    const char* channel[3] = {"H", "S", "V"};
+    for (int i = 0; i < 3; ++i) {
+      for (auto [values, key] : {std::make_pair(&hsv_low, "object.hsv_low"),
+                                 std::make_pair(&hsv_high, "object.hsv_high")}) {
+        const int v = (*values)[i];
+        if (v < 0 || v > max_value[i])
+          return invalidArgument(std::string(key) + "[" + std::to_string(i) + "] = " +
+                                 std::to_string(v) + ": " + channel[i] + " must be 0 to " +
+                                 std::to_string(max_value[i]));
+      }
+    }
+  }
+  if (frames < 0)
+    return invalidArgument("frames = " + std::to_string(frames) + ": must be >= 0");
+  return Status();
+}
+
+Expected<SequenceInfo> readSequenceInfo(const std::string& dir) {
+  std::string path = dir + "/sequence.yaml";
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) {
+    const std::string json = dir + "/sequence.json";
+    if (!fs::is_regular_file(json, ec)) {
+      if (!fs::is_directory(dir, ec)) return notFound(dir + ": no such sequence directory");
+      return notFound(path + ": file not found (every sequence needs one)");
+    }
+    path = json;
+  }
+  SequenceInfo info;
+  try {
+    cv::FileStorage storage(path, cv::FileStorage::READ);
+    if (!storage.isOpened()) return parseError(path + ": not a readable YAML or JSON file");
+    YamlReader yaml(path);
+    HOTRACK_RETURN_IF_ERROR(readInfo(storage, yaml, &info));
+  } catch (const cv::Exception& e) {
+    return parseError(path + ": malformed YAML/JSON (" + e.msg + ")");
+  }
+  Status valid = info.validate();
+  if (!valid.ok()) return parseError(path + ": " + valid.message());
+  return info;
+}
+
+Status writeSequenceInfo(const std::string& dir, const SequenceInfo& info) {
+  HOTRACK_RETURN_IF_ERROR(info.validate());
+  const std::string path = dir + "/sequence.yaml";
+  try {
+    cv::FileStorage out(path, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
+    if (!out.isOpened()) return ioError(path + ": cannot open for writing");
+    out << "format_version" << info.format_version;
+    out << "fps" << info.fps;
+    out << "depth_scale_mm" << info.depth_scale_mm;
+    out << "camera" << "{";
+    out << "width" << info.camera.width << "height" << info.camera.height;
+    out << "fx" << info.camera.fx << "fy" << info.camera.fy;
+    out << "cx" << info.camera.cx << "cy" << info.camera.cy;
+    out << "}";
+    out << "hand" << "{" << "side" << handSideName(info.hand_side) << "scale" << info.hand_scale
+        << "}";
+    if (info.object.shape != ObjectShape::kNone || info.has_hsv) {
+      out << "object" << "{";
+      if (info.object.shape != ObjectShape::kNone) {
+        out << "shape" << objectShapeName(info.object.shape);
+        out << "size_mm" << "[";
+        for (int i = 0; i < info.object.sizeCount(); ++i) out << info.object.size_mm[i];
+        out << "]";
+      }
+      if (info.has_hsv) {
+        out << "hsv_low" << "[" << info.hsv_low[0] << info.hsv_low[1] << info.hsv_low[2] << "]";
+        out << "hsv_high" << "[" << info.hsv_high[0] << info.hsv_high[1] << info.hsv_high[2]
+            << "]";
+      }
+      out << "}";
+    }
+    out << "frames" << info.frames;
+    out.release();
+  } catch (const cv::Exception& e) {
+    return ioError(path + ": cannot write (" + e.msg + ")");
+  }
+  return Status();
+}
+
+}  // namespace HOTRACK_ABI_NAMESPACE
+}  // namespace hotrack
