@@ -1,0 +1,17 @@
+// The subcommands of the `hotrack` tool. Each registers its options on the app and returns
+// the function that runs it (returning the process exit code).
+#pragma once
+
+#include <functional>
+
+namespace CLI {
+class App;
+}
+
+namespace hotrack_cli {
+
+using Command = std::function<int()>;
+
+Command addInfoCommand(CLI::App& app);
+
+}  // namespace hotrack_cli
