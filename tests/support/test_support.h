@@ -26,3 +26,42 @@ void writeTextFile(const std::string& path, const std::string& text);
 std::string readTextFile(const std::string& path);
 
 }  // namespace hotrack_test
+
+#include <functional>
+#include <vector>
+
+#include <hotrack/sequence.h>
+
+namespace hotrack_test {
+
+/// What writeTestSequence puts on disk.
+struct TestSequenceOptions {
+  int frames = 4;
+  int width = 32;
+  int height = 24;
+  bool color = true;
+  bool labels = true;
+  bool groundtruth = true;
+};
+
+/// The sequence.yaml content writeTestSequence uses (a box, left hand, HSV range).
+hotrack::SequenceInfo testSequenceInfo(const TestSequenceOptions& options);
+
+/// Writes a small valid sequence through hotrack::SequenceWriter: depth(x, y, i) = 500 + x +
+/// 10·y + 100·i mm, colour (x, y, i), labels (x + y) % 9, ground truth with the thumb and c0
+/// filled and the other points empty. Returns the writer's status.
+hotrack::Status writeTestSequence(const std::string& dir, const TestSequenceOptions& options = {});
+
+/// One way of breaking a valid test sequence, and a piece of the error message it must give.
+struct BrokenSequenceCase {
+  std::string name;
+  std::function<void(const std::string& dir)> breakIt;
+  std::string expected_message;  ///< a substring of the error (names the file, key or line)
+};
+
+/// Every kind of malformed sequence the reader must reject with a message, shared by the
+/// library tests (tests/io) and the command-line tests (tests/cli). Each case starts from
+/// writeTestSequence(dir) with default options.
+std::vector<BrokenSequenceCase> brokenSequenceCases();
+
+}  // namespace hotrack_test
