@@ -1,0 +1,5 @@
+if(TARGET hotrack_cli)
+  hotrack_add_module_tests(cli LINK hotrack)
+  target_compile_definitions(cli_info_test PRIVATE HOTRACK_CLI_PATH="$<TARGET_FILE:hotrack_cli>")
+  add_dependencies(cli_info_test hotrack_cli)
+endif()
