@@ -1,1 +1,38 @@
+# Packaging cannot silently break: a separate consumer project is configured, built and run
+# against (1) the installed package through find_package, and (2) the source tree through
+# add_subdirectory.
+set(_prefix ${CMAKE_CURRENT_BINARY_DIR}/prefix)
+set(_consumer_flags "")
+if(HOTRACK_SANITIZE)
+  set(_consumer_flags "-fsanitize=address,undefined")
+endif()
 
+add_test(NAME packaging/install
+  COMMAND ${CMAKE_COMMAND} -E env ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${_prefix})
+set_tests_properties(packaging/install PROPERTIES FIXTURES_SETUP hotrack_installed LABELS packaging)
+
+add_test(NAME packaging/find_package
+  COMMAND ${CMAKE_COMMAND}
+    -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DCONSUMER_BINARY=${CMAKE_CURRENT_BINARY_DIR}/find_package
+    -DCONSUMER_ARGS=-DCMAKE_PREFIX_PATH=${_prefix}
+    -DCONSUMER_FLAGS=${_consumer_flags}
+    -DEXPECTED_LIBRARY=${_prefix}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
+set_tests_properties(packaging/find_package PROPERTIES FIXTURES_REQUIRED hotrack_installed
+  LABELS packaging)
+
+add_test(NAME packaging/add_subdirectory
+  COMMAND ${CMAKE_COMMAND}
+    -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DCONSUMER_BINARY=${CMAKE_CURRENT_BINARY_DIR}/add_subdirectory
+    -DCONSUMER_ARGS=-DHOTRACK_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DCONSUMER_FLAGS=${_consumer_flags}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
+set_tests_properties(packaging/add_subdirectory PROPERTIES LABELS packaging TIMEOUT 900)
+
+# The installed tree holds the public headers and nothing private.
+add_test(NAME packaging/installed_files
+  COMMAND ${CMAKE_COMMAND} -DPREFIX=${_prefix} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_installed.cmake)
+set_tests_properties(packaging/installed_files PROPERTIES FIXTURES_REQUIRED hotrack_installed
+  LABELS packaging)

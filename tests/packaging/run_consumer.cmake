@@ -1,0 +1,30 @@
+# Configures, builds and runs the consumer project; fails on the first step that fails.
+file(REMOVE_RECURSE ${CONSUMER_BINARY})
+set(_flags "")
+if(CONSUMER_FLAGS)
+  set(_flags "-DCMAKE_CXX_FLAGS=${CONSUMER_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${CONSUMER_FLAGS}")
+endif()
+execute_process(
+  COMMAND ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE} -B ${CONSUMER_BINARY} -DCMAKE_BUILD_TYPE=Release
+          ${CONSUMER_ARGS} ${_flags}
+  RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "consumer: configure failed (${rc})")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${CONSUMER_BINARY} -j2 RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "consumer: build failed (${rc})")
+endif()
+execute_process(COMMAND ${CONSUMER_BINARY}/consumer RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+message("${out}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "consumer: run failed (${rc})")
+endif()
+if(EXPECTED_LIBRARY)
+  # The program must have loaded the installed library, not the build tree's.
+  execute_process(COMMAND ldd ${CONSUMER_BINARY}/consumer OUTPUT_VARIABLE deps)
+  string(FIND "${deps}" "${EXPECTED_LIBRARY}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "consumer: does not load libhotrack from ${EXPECTED_LIBRARY}:\n${deps}")
+  endif()
+endif()
