@@ -2,6 +2,7 @@
 #pragma once
 
 #include "hotrack/camera.h"
+#include "hotrack/eval.h"
 #include "hotrack/export.h"
 #include "hotrack/frame.h"
 #include "hotrack/frame_source.h"
