@@ -4,7 +4,7 @@ include(CMakePackageConfigHelpers)
 
 # Library modules: one folder each. A module's sources are every .cc file in it,
 # so adding a file to a module needs no edit here.
-set(HOTRACK_MODULES core io eval model)
+set(HOTRACK_MODULES core io eval model gmm segmentation sim)
 set(HOTRACK_SOURCES "")
 foreach(module IN LISTS HOTRACK_MODULES)
   file(GLOB _module_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cc")

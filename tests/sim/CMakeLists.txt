@@ -1,0 +1,1 @@
+hotrack_add_module_tests(sim LINK hotrack_internal)
