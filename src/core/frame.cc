@@ -24,7 +24,8 @@ Status RgbdFrameView::validate() const {
                              std::to_string(depth.width) + "x" + std::to_string(depth.height) +
                              ": colour must be registered to depth");
     if (color.stride_bytes != 0 && color.stride_bytes < std::size_t(color.width) * 3)
-      return invalidArgument("frame colour stride is shorter than a row");
+      return invalidArgument("frame colour stride " + std::to_string(color.stride_bytes) +
+                             " bytes is shorter than a row of " + std::to_string(color.width * 3));
   }
   if (!std::isfinite(timestamp_s)) return invalidArgument("frame timestamp_s is not finite");
   return Status();
@@ -40,8 +41,9 @@ Status RgbdFrameView::validate(int expected_width, int expected_height) const {
 }
 
 void RgbdFrame::resize(int width, int height, bool with_color) {
-  width_ = width > 0 ? width : 0;
-  height_ = height > 0 ? height : 0;
+  const bool empty = width <= 0 || height <= 0;
+  width_ = empty ? 0 : width;
+  height_ = empty ? 0 : height;
   const std::size_t pixels = std::size_t(width_) * std::size_t(height_);
   depth_.resize(pixels);
   if (with_color) {

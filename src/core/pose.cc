@@ -27,9 +27,11 @@ Eigen::Vector3d RigidPose::axisAngle() const {
 }
 
 double rotationDistance(const RigidPose& a, const RigidPose& b) {
-  const Eigen::Matrix3d relative = a.rotation.transpose() * b.rotation;
-  const double c = std::clamp((relative.trace() - 1.0) / 2.0, -1.0, 1.0);
-  return std::acos(c);
+  // atan2 of sin and cos keeps full precision near 0 and π, where acos of the trace does not.
+  const Eigen::Matrix3d r = a.rotation.transpose() * b.rotation;
+  const Eigen::Vector3d sin_axis(r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1));
+  const double cos_angle = std::clamp((r.trace() - 1.0) / 2.0, -1.0, 1.0);
+  return std::atan2(sin_axis.norm() / 2.0, cos_angle);
 }
 
 }  // namespace HOTRACK_ABI_NAMESPACE

@@ -43,7 +43,7 @@ Expected<ObjectShape> parseObjectShape(const std::string& text) {
   if (text == "cylinder") return ObjectShape::kCylinder;
   if (text == "sphere") return ObjectShape::kSphere;
   if (text == "none") return ObjectShape::kNone;
-  return invalidArgument("object shape '" + text + "' is not one of box, cylinder, sphere");
+  return invalidArgument("object shape '" + text + "' is not one of box, cylinder, sphere, none");
 }
 
 int ObjectShapeSpec::sizeCount() const {
