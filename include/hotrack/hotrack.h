@@ -7,6 +7,7 @@
 #include "hotrack/frame.h"
 #include "hotrack/frame_source.h"
 #include "hotrack/groundtruth.h"
+#include "hotrack/hand_model.h"
 #include "hotrack/opencv.h"
 #include "hotrack/pose.h"
 #include "hotrack/scene.h"
