@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 
 #include "hotrack/sequence.h"
+#include "io/checked_yaml.h"
 
 namespace fs = std::filesystem;
 
@@ -224,12 +225,12 @@ Expected<SequenceInfo> readSequenceInfo(const std::string& dir) {
   }
   SequenceInfo info;
   try {
-    cv::FileStorage storage(path, cv::FileStorage::READ);
-    if (!storage.isOpened()) return parseError(path + ": not a readable YAML or JSON file");
+    cv::FileStorage storage;
+    HOTRACK_RETURN_IF_ERROR(internal::openCheckedYaml(path, "sequence description", &storage));
     YamlReader yaml(path);
     HOTRACK_RETURN_IF_ERROR(readInfo(storage, yaml, &info));
   } catch (const cv::Exception& e) {
-    return parseError(path + ": malformed YAML/JSON (" + e.msg + ")");
+    return parseError(path + ": malformed YAML/JSON (" + internal::describeParserError(e) + ")");
   }
   Status valid = info.validate();
   if (!valid.ok()) return parseError(path + ": " + valid.message());

@@ -18,7 +18,7 @@
 #include <string>
 
 #include "hotrack/hand_model.h"
-#include "model/hand_file_guard.h"
+#include "io/checked_yaml.h"
 
 namespace fs = std::filesystem;
 
@@ -219,38 +219,15 @@ void writeVector(cv::FileStorage& out, const char* key, const Eigen::Vector3d& v
 }  // namespace
 
 Expected<HandModel> HandModel::load(const std::string& path) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) return notFound(path + ": hand model file not found");
-  const std::uintmax_t size = fs::file_size(path, ec);
-  if (ec) return ioError(path + ": cannot read its size (" + ec.message() + ")");
-  if (size == 0) return parseError(path + ": file is empty");
-  if (size > kHandFileMaxBytes)
-    return parseError(path + ": " + std::to_string(size) +
-                      " bytes is too large for a hand model file (at most 1 MiB)");
-  std::string text;
-  {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    if (!in) return ioError(path + ": cannot be read");
-    text = bytes.str();
-  }
-  // The bytes checked are the bytes parsed (from memory), so the check cannot be bypassed.
-  HOTRACK_RETURN_IF_ERROR(checkHandFileText(path, text));
-
   HandModelSpec spec;
   spec.bones.reserve(kHandNumBones);
   spec.gaussians.reserve(kHandNumGaussians);
   try {
-    cv::FileStorage storage(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
-    if (!storage.isOpened()) return parseError(path + ": not a readable YAML or JSON file");
+    cv::FileStorage storage;
+    HOTRACK_RETURN_IF_ERROR(internal::openCheckedYaml(path, "hand model file", &storage));
     HOTRACK_RETURN_IF_ERROR(readSpec(storage, Reader(path), &spec));
   } catch (const cv::Exception& e) {
-    // OpenCV's parser puts the line and reason in err or func, depending on the error, and
-    // some errors quote the rest of the text: keep the message short.
-    std::string what = e.err + (e.func.empty() ? "" : ": ") + e.func;
-    if (what.size() > 240) what = what.substr(0, 240) + " …";
-    return parseError(path + ": malformed YAML/JSON (" + what + ")");
+    return parseError(path + ": malformed YAML/JSON (" + internal::describeParserError(e) + ")");
   } catch (const std::exception& e) {  // e.g. std::bad_alloc
     return parseError(path + ": cannot be read (" + e.what() + ")");
   }

@@ -166,6 +166,20 @@ std::vector<BrokenSequenceCase> brokenSequenceCases() {
        [=](const std::string& d) { writeTextFile(yaml(d), std::string("\x01\x02\xff\xfe garbage", 12)); },
        "sequence.yaml"},
       {"empty_yaml", [=](const std::string& d) { writeTextFile(yaml(d), ""); }, "sequence.yaml"},
+      // OpenCV's parser recurses per level: without the guard this overflows the stack.
+      {"deeply_nested_yaml",
+       [=](const std::string& d) {
+         std::string text = "%YAML:1.0\n---\n";
+         for (int i = 0; i < 200000; ++i) text += "a: ";
+         writeTextFile(yaml(d), text + "1\n");
+       },
+       "nested too deep"},
+      {"deeply_nested_json",
+       [=](const std::string& d) {
+         fs::remove(yaml(d));
+         writeTextFile(d + "/sequence.json", std::string(100000, '[') + std::string(100000, ']'));
+       },
+       "nested more than 64 brackets deep"},
       {"depth_wrong_size",
        [](const std::string& d) {
          writeImage(hotrack::sequenceFramePath(d, "depth", 2), cv::Mat(10, 10, CV_16UC1, cv::Scalar(500)));

@@ -1,19 +1,20 @@
-#include "model/hand_file_guard.h"
+#include "io/checked_yaml.h"
 
-#include <cstddef>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
-namespace hotrack {
-inline namespace HOTRACK_ABI_NAMESPACE {
+namespace hotrack::internal {
 
 namespace {
 constexpr int kMaxFlowDepth = 64;
 constexpr int kMaxLineNesting = 512;
 }  // namespace
 
-Status checkHandFileText(const std::string& path, const std::string& text) {
-  if (text.size() > kHandFileMaxBytes)
-    return parseError(path + ": " + std::to_string(text.size()) +
-                      " bytes is too large for a hand model file (at most 1 MiB)");
+Status checkYamlText(const std::string& path, const std::string& text, const std::string& what) {
+  if (text.size() > kYamlFileMaxBytes)
+    return parseError(path + ": " + std::to_string(text.size()) + " bytes is too large for a " +
+                      what + " (at most 1 MiB)");
   const std::size_t first = text.find_first_not_of(" \t\r\n");
   if (first == std::string::npos) return parseError(path + ": file has no content");
   if (text[first] == '<') return parseError(path + ": XML is not read; use YAML or JSON");
@@ -72,7 +73,7 @@ Status checkHandFileText(const std::string& path, const std::string& text) {
       case '{':
         if (++flow_depth > kMaxFlowDepth)
           return parseError(path + " line " + std::to_string(line) +
-                            ": nested more than 64 brackets deep: not a hand model file");
+                            ": nested more than 64 brackets deep: not a " + what);
         break;
       case ']':
       case '}': --flow_depth; break;
@@ -86,10 +87,45 @@ Status checkHandFileText(const std::string& path, const std::string& text) {
     }
     if (line_nesting > kMaxLineNesting)
       return parseError(path + " line " + std::to_string(line) +
-                        ": nested too deep (over 512 levels on one line): not a hand model file");
+                        ": nested too deep (over 512 levels on one line): not a " + what);
   }
   return Status();
 }
 
-}  // namespace HOTRACK_ABI_NAMESPACE
-}  // namespace hotrack
+Status openCheckedYaml(const std::string& path, const std::string& what, cv::FileStorage* storage) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return notFound(path + ": " + what + " not found");
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) return ioError(path + ": cannot read its size (" + ec.message() + ")");
+  if (size == 0) return parseError(path + ": file is empty");
+  if (size > kYamlFileMaxBytes)
+    return parseError(path + ": " + std::to_string(size) + " bytes is too large for a " + what +
+                      " (at most 1 MiB)");
+  std::string text;
+  {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    if (!in) return ioError(path + ": cannot be read");
+    text = bytes.str();
+  }
+  HOTRACK_RETURN_IF_ERROR(checkYamlText(path, text, what));
+  try {
+    if (!storage->open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY))
+      return parseError(path + ": not a readable YAML or JSON file");
+  } catch (const cv::Exception& e) {
+    return parseError(path + ": malformed YAML/JSON (" + describeParserError(e) + ")");
+  } catch (const std::exception& e) {  // e.g. std::bad_alloc
+    return parseError(path + ": cannot be read (" + e.what() + ")");
+  }
+  return Status();
+}
+
+std::string describeParserError(const cv::Exception& e) {
+  std::string what = e.err + (e.func.empty() ? "" : ": ") + e.func;
+  if (what.size() > 240) what = what.substr(0, 240) + " …";
+  return what;
+}
+
+}  // namespace hotrack::internal
