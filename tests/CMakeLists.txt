@@ -1,8 +1,9 @@
 find_package(GTest REQUIRED)
-include(GoogleTest)
 
 # hotrack_add_module_tests(<module> LINK <target>): one executable per tests/<module>/*_test.cc,
-# each gtest case registered with ctest as "<module>/<Suite>.<Case>".
+# registered with ctest as "<module>/<file name>" (e.g. io/sequence_test). One ctest entry per
+# file, not per gtest case: a process per case costs more than most cases take. Run one case
+# with the executable itself: build/tests/io_sequence_test --gtest_filter='SequenceReader.*'.
 # LINK hotrack          — the shared library, public API only (proves the exports);
 # LINK hotrack_internal — the static twin, for tests of private code under src/.
 function(hotrack_add_module_tests module)
@@ -15,11 +16,8 @@ function(hotrack_add_module_tests module)
     target_link_libraries(${_target} PRIVATE hotrack_test_support ${ARG_LINK} GTest::gtest_main
                                              GTest::gmock hotrack_warnings)
     set_target_properties(${_target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-    gtest_discover_tests(${_target}
-      TEST_PREFIX "${module}/"
-      DISCOVERY_MODE PRE_TEST
-      DISCOVERY_TIMEOUT 60
-      PROPERTIES LABELS "${module};${ARG_LABELS}")
+    add_test(NAME ${module}/${_name} COMMAND ${_target} --gtest_brief=1)
+    set_tests_properties(${module}/${_name} PROPERTIES LABELS "${module};${ARG_LABELS}")
   endforeach()
 endfunction()
 
