@@ -1,0 +1,65 @@
+// hotrack/input_pipeline.h — one frame from RGB-D pixels to the two data mixtures M_dh (hand) and
+// M_do (object) of Sridhar et al., ECCV 2016, §3 and §5: depth range cut and region of interest,
+// colour segmentation of the object, then the quadtree mixtures.
+//
+// The part classifier (§3) runs between segmentation and the mixtures on the hand depth, so the
+// pipeline has two steps: segment(), then buildMixtures() with the classifier's histograms;
+// process() does both when there is no classifier.
+#pragma once
+
+#include "hotrack/camera.h"
+#include "hotrack/data_mixture.h"
+#include "hotrack/export.h"
+#include "hotrack/frame.h"
+#include "hotrack/segmentation.h"
+#include "hotrack/status.h"
+
+namespace hotrack {
+inline namespace HOTRACK_ABI_NAMESPACE {
+
+struct HOTRACK_EXPORT InputOptions {
+  DepthRangeOptions depth;
+  ObjectSegmentationOptions object;
+  QuadtreeOptions quadtree;
+
+  /// ok, or the first error of its parts (each names its field).
+  Status validate() const;
+};
+
+/// The per-frame input stage with all its buffers. Reuse one pipeline for a stream: in the
+/// steady state (frames of one size) the mixtures do not allocate.
+class HOTRACK_EXPORT InputPipeline {
+ public:
+  /// Segments `frame` (see SegmentedFrame::compute). The frame must have the camera's size.
+  /// Clears both mixtures. Errors: invalid options, camera or frame (each naming what is
+  /// wrong, e.g. "frame depth image is 320x200, expected 320x240").
+  Status segment(const RgbdFrameView& frame, const CameraIntrinsics& camera,
+                 const InputOptions& options);
+
+  /// Builds the hand and object mixtures from the last segment(). `histograms` (optional) are
+  /// the classifier's per-pixel part histograms of the hand depth, of the frame's size.
+  /// Returns a kNotFound status ("no depth reading in [150, 1000] mm: the data mixtures are
+  /// empty") when neither mixture has a Gaussian — the hand is out of view or the sensor gave
+  /// nothing; the tracker should keep its last pose and not optimise this frame. Any other
+  /// error is an invalid argument (or a failed precondition without a successful segment()).
+  Status buildMixtures(const PartHistogramView* histograms = nullptr);
+
+  /// segment(), then buildMixtures() without histograms.
+  Status process(const RgbdFrameView& frame, const CameraIntrinsics& camera,
+                 const InputOptions& options);
+
+  const SegmentedFrame& segmented() const { return segmented_; }
+  const DataMixture& handMixture() const { return hand_; }      ///< M_dh
+  const DataMixture& objectMixture() const { return object_; }  ///< M_do
+
+ private:
+  SegmentedFrame segmented_;
+  DataMixture hand_;
+  DataMixture object_;
+  CameraIntrinsics camera_;
+  InputOptions options_;
+  bool segmented_ok_ = false;
+};
+
+}  // namespace HOTRACK_ABI_NAMESPACE
+}  // namespace hotrack

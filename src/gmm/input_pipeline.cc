@@ -1,0 +1,64 @@
+// One frame through the input stage: §3 segmentation, then the §5 mixtures M_dh and M_do.
+#include "hotrack/input_pipeline.h"
+
+#include <string>
+
+#include "segmentation/option_check.h"
+
+namespace hotrack {
+inline namespace HOTRACK_ABI_NAMESPACE {
+
+Status InputOptions::validate() const {
+  HOTRACK_RETURN_IF_ERROR(depth.validate());
+  HOTRACK_RETURN_IF_ERROR(object.validate());
+  return quadtree.validate();
+}
+
+Status InputPipeline::segment(const RgbdFrameView& frame, const CameraIntrinsics& camera,
+                              const InputOptions& options) {
+  segmented_ok_ = false;
+  hand_.clear();
+  object_.clear();
+  HOTRACK_RETURN_IF_ERROR(options.validate());
+  HOTRACK_RETURN_IF_ERROR(camera.validate());
+  HOTRACK_RETURN_IF_ERROR(frame.validate(camera.width, camera.height));
+  HOTRACK_RETURN_IF_ERROR(segmented_.compute(frame, options.depth, options.object));
+  camera_ = camera;
+  options_.depth = options.depth;  // the object colours are not needed after segmentation
+  options_.quadtree = options.quadtree;
+  segmented_ok_ = true;
+  return Status();
+}
+
+Status InputPipeline::buildMixtures(const PartHistogramView* histograms) {
+  hand_.clear();
+  object_.clear();
+  if (!segmented_ok_)
+    return Status(StatusCode::kFailedPrecondition,
+                  "buildMixtures needs a successful segment() of the frame first");
+  const int w = segmented_.width(), h = segmented_.height();
+  const DepthMmView hand_depth{segmented_.handDepthMm(), w, h};
+  const DepthMmView object_depth{segmented_.objectDepthMm(), w, h};
+  HOTRACK_RETURN_IF_ERROR(buildDataMixture(hand_depth, segmented_.roi(), camera_, options_.quadtree,
+                                           histograms, kDataLabelHand, &hand_)
+                              .withContext("hand mixture"));
+  // §3: object pixels have object class probability 1, whatever the classifier says.
+  HOTRACK_RETURN_IF_ERROR(buildDataMixture(object_depth, segmented_.roi(), camera_,
+                                           options_.quadtree, nullptr,
+                                           static_cast<std::uint8_t>(PartLabel::kObject), &object_)
+                              .withContext("object mixture"));
+  if (hand_.empty() && object_.empty())
+    return notFound("no depth reading in [" + internal::numberText(options_.depth.near_mm) + ", " +
+                    internal::numberText(options_.depth.far_mm) +
+                    "] mm: the data mixtures are empty");
+  return Status();
+}
+
+Status InputPipeline::process(const RgbdFrameView& frame, const CameraIntrinsics& camera,
+                              const InputOptions& options) {
+  HOTRACK_RETURN_IF_ERROR(segment(frame, camera, options));
+  return buildMixtures(nullptr);
+}
+
+}  // namespace HOTRACK_ABI_NAMESPACE
+}  // namespace hotrack

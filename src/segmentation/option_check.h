@@ -1,0 +1,40 @@
+// Helpers for the validate() functions of the input stages: every message names the field, its
+// value and the rule it breaks ("quadtree.cluster_threshold = nan: must be > 0").
+#pragma once
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "hotrack/status.h"
+
+namespace hotrack::internal {
+
+/// A double as a short text: 30, 0.25, nan, inf.
+inline std::string numberText(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+inline Status fieldError(const std::string& field, double value, const std::string& rule) {
+  return invalidArgument(field + " = " + numberText(value) + ": " + rule);
+}
+
+// The checks take the field name as a C string and build text only on failure: validate() runs
+// on every frame and must not allocate when all is well.
+
+/// ok when lo <= value <= hi (integers).
+inline Status checkIntRange(const char* field, int value, int lo, int hi) {
+  if (value < lo || value > hi)
+    return fieldError(field, value, "must be " + std::to_string(lo) + " to " + std::to_string(hi));
+  return Status();
+}
+
+/// ok when value is finite and > 0.
+inline Status checkPositive(const char* field, double value) {
+  if (!std::isfinite(value) || value <= 0) return fieldError(field, value, "must be > 0");
+  return Status();
+}
+
+}  // namespace hotrack::internal
