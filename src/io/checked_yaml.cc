@@ -1,10 +1,55 @@
 #include "io/checked_yaml.h"
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 namespace hotrack::internal {
+
+namespace {
+
+// cv::FileStorage (OpenCV 4.6) reads integers into 32 bits without an overflow check, so
+// "n_gaussians: 4294967308" would silently read as 12. This finds the first integer literal
+// outside comments and quoted strings that does not fit 32 bits; returns its 1-based line, or 0.
+int lineOfOversizedInteger(const std::string& text, std::string* literal) {
+  int line = 1;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+    } else if (c == '#' && (i == 0 || std::isspace(static_cast<unsigned char>(text[i - 1])))) {
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;  // YAML comment
+    } else if (c == '"' || c == '\'') {
+      while (i + 1 < text.size() && text[i + 1] != c && text[i + 1] != '\n') ++i;
+      ++i;  // past the closing quote (or the end of the line)
+      if (i < text.size() && text[i] == '\n') ++line;
+    } else if (std::isdigit(static_cast<unsigned char>(c))) {
+      const bool starts_token = i == 0 || !(std::isalnum(static_cast<unsigned char>(text[i - 1])) ||
+                                            text[i - 1] == '.' || text[i - 1] == '_');
+      std::size_t end = i;
+      while (end < text.size() && std::isdigit(static_cast<unsigned char>(text[end]))) ++end;
+      const bool ends_integer =
+          end == text.size() || !(std::isalnum(static_cast<unsigned char>(text[end])) ||
+                                  text[end] == '.' || text[end] == '_');
+      if (starts_token && ends_integer) {
+        std::size_t first = i;
+        while (first + 1 < end && text[first] == '0') ++first;  // leading zeros
+        const std::string digits = text.substr(first, end - first);
+        const bool negative = i > 0 && text[i - 1] == '-';
+        const std::string limit = negative ? "2147483648" : "2147483647";
+        if (digits.size() > limit.size() || (digits.size() == limit.size() && digits > limit)) {
+          *literal = (negative ? "-" : "") + text.substr(i, end - i);
+          return line;
+        }
+      }
+      i = end - 1;
+    }
+  }
+  return 0;
+}
+
+}  // namespace
 
 namespace {
 constexpr int kMaxFlowDepth = 64;
@@ -21,6 +66,14 @@ Status checkYamlText(const std::string& path, const std::string& text, const std
   // JSON (what OpenCV parses when the text starts with '{') nests by brackets only; in YAML a
   // "key:" or "- " can open a level too.
   const bool json = text[first] == '{';
+  if (text.find('\0') != std::string::npos)
+    return parseError(path + ": holds NUL bytes, not a YAML or JSON text file");
+  {
+    std::string literal;
+    if (const int line = lineOfOversizedInteger(text, &literal))
+      return parseError(path + " line " + std::to_string(line) + ": integer " + literal +
+                        " does not fit 32 bits");
+  }
 
   int flow_depth = 0;
   int line = 1;

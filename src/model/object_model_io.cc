@@ -30,46 +30,6 @@ namespace {
 constexpr int kFormatVersion = 1;
 constexpr const char* kWhat = "hotrack object model file";  // "not a …", "too large for a …"
 
-// cv::FileStorage (OpenCV 4.6) reads integers into 32 bits without an overflow check, so
-// "n_gaussians: 4294967308" would silently read as 12. This finds the first integer literal
-// outside comments and quoted strings that does not fit 32 bits; returns its 1-based line, or 0.
-int lineOfOversizedInteger(const std::string& text, std::string* literal) {
-  int line = 1;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (c == '\n') {
-      ++line;
-    } else if (c == '#' && (i == 0 || std::isspace(static_cast<unsigned char>(text[i - 1])))) {
-      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;  // YAML comment
-    } else if (c == '"' || c == '\'') {
-      while (i + 1 < text.size() && text[i + 1] != c && text[i + 1] != '\n') ++i;
-      ++i;  // past the closing quote (or the end of the line)
-      if (i < text.size() && text[i] == '\n') ++line;
-    } else if (std::isdigit(static_cast<unsigned char>(c))) {
-      const bool starts_token = i == 0 || !(std::isalnum(static_cast<unsigned char>(text[i - 1])) ||
-                                            text[i - 1] == '.' || text[i - 1] == '_');
-      std::size_t end = i;
-      while (end < text.size() && std::isdigit(static_cast<unsigned char>(text[end]))) ++end;
-      const bool ends_integer =
-          end == text.size() || !(std::isalnum(static_cast<unsigned char>(text[end])) ||
-                                  text[end] == '.' || text[end] == '_');
-      if (starts_token && ends_integer) {
-        std::size_t first = i;
-        while (first + 1 < end && text[first] == '0') ++first;  // leading zeros
-        const std::string digits = text.substr(first, end - first);
-        const bool negative = i > 0 && text[i - 1] == '-';
-        const std::string limit = negative ? "2147483648" : "2147483647";
-        if (digits.size() > limit.size() || (digits.size() == limit.size() && digits > limit)) {
-          *literal = (negative ? "-" : "") + text.substr(i, end - i);
-          return line;
-        }
-      }
-      i = end - 1;
-    }
-  }
-  return 0;
-}
-
 // Reads typed values out of cv::FileNodes; every error names the file and the key.
 class Reader {
  public:
@@ -179,14 +139,6 @@ namespace object_io {
 Expected<ModelContent> parseModelText(const std::string& text, const std::string& name) {
   // Size (1 MiB; a 256-Gaussian model takes about 25 kB), emptiness, XML and nesting depth.
   HOTRACK_RETURN_IF_ERROR(internal::checkYamlText(name, text, kWhat));
-  if (text.find('\0') != std::string::npos)
-    return parseError(name + ": holds NUL bytes, not a YAML or JSON text file");
-  {
-    std::string literal;
-    if (const int line = lineOfOversizedInteger(text, &literal))
-      return parseError(name + ": line " + std::to_string(line) + ": integer " + literal +
-                        " does not fit 32 bits");
-  }
   const Reader r(name);
   try {
     // From memory: the bytes checked are the bytes parsed; the format is told by the content.

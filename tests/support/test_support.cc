@@ -174,6 +174,10 @@ std::vector<BrokenSequenceCase> brokenSequenceCases() {
          writeTextFile(yaml(d), text + "1\n");
        },
        "nested too deep"},
+      // OpenCV reads integers into 32 bits and wraps: 4294967300 would read as 4.
+      {"oversized_integer",
+       [=](const std::string& d) { replaceInFile(yaml(d), "frames: 4", "frames: 4294967300"); },
+       "integer 4294967300 does not fit 32 bits"},
       {"deeply_nested_json",
        [=](const std::string& d) {
          fs::remove(yaml(d));
