@@ -13,5 +13,7 @@ namespace hotrack_cli {
 using Command = std::function<int()>;
 
 Command addInfoCommand(CLI::App& app);
+Command addSynthCommand(CLI::App& app);
+Command addModelCommand(CLI::App& app);
 
 }  // namespace hotrack_cli

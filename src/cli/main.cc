@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
     commands[app.get_subcommands({}).back()] = std::move(command);
   };
   add(hotrack_cli::addInfoCommand(app));
+  add(hotrack_cli::addSynthCommand(app));
+  add(hotrack_cli::addModelCommand(app));
 
   try {
     app.parse(argc, argv);

@@ -1,5 +1,11 @@
+# Tests that run the `hotrack` tool as a process; each learns the tool's path from
+# HOTRACK_CLI_PATH.
 if(TARGET hotrack_cli)
   hotrack_add_module_tests(cli LINK hotrack)
-  target_compile_definitions(cli_info_test PRIVATE HOTRACK_CLI_PATH="$<TARGET_FILE:hotrack_cli>")
-  add_dependencies(cli_info_test hotrack_cli)
+  file(GLOB _cli_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc")
+  foreach(_src IN LISTS _cli_tests)
+    get_filename_component(_name ${_src} NAME_WE)
+    target_compile_definitions(cli_${_name} PRIVATE HOTRACK_CLI_PATH="$<TARGET_FILE:hotrack_cli>")
+    add_dependencies(cli_${_name} hotrack_cli)
+  endforeach()
 endif()

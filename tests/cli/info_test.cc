@@ -1,40 +1,15 @@
 // `hotrack info` run as a user runs it: a process, its exit code, its stdout and stderr.
-#include <sys/wait.h>
-
-#include <cstdio>
 #include <string>
 
 #include <gtest/gtest.h>
 
-#include "support/test_support.h"
+#include "cli/cli_runner.h"
 
+using hotrack_test::CliRun;
+using hotrack_test::runCli;
 using hotrack_test::TempDir;
 
 namespace {
-
-struct CliRun {
-  int exit_code = -1;
-  bool signalled = false;  // killed by a signal: a crash
-  std::string out, err;
-};
-
-CliRun runCli(const std::string& args, const TempDir& scratch) {
-  const std::string out = scratch.file("stdout.txt"), err = scratch.file("stderr.txt");
-  const std::string command =
-      std::string(HOTRACK_CLI_PATH) + " " + args + " > '" + out + "' 2> '" + err + "'";
-  const int status = std::system(command.c_str());
-  CliRun run;
-  // std::system runs /bin/sh, which reports a child killed by signal N as exit code 128 + N.
-  if (WIFEXITED(status)) {
-    run.exit_code = WEXITSTATUS(status);
-    run.signalled = run.exit_code > 128;
-  } else {
-    run.signalled = true;
-  }
-  run.out = hotrack_test::readTextFile(out);
-  run.err = hotrack_test::readTextFile(err);
-  return run;
-}
 
 TEST(InfoCommand, DescribesAWellFormedSequence) {
   TempDir scratch("cli"), dir("cli-seq");

@@ -1,0 +1,171 @@
+// `hotrack synth benchmark|training`: writes the six scripted benchmark sequences or a training
+// set for the hand-part forests, with a progress bar on stderr.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "cli/commands.h"
+#include "hotrack/synth.h"
+
+namespace hotrack_cli {
+
+namespace {
+
+struct SynthOptions {
+  std::string out;
+  std::uint64_t seed = 1;
+  int frames = 0;
+  std::string noise = "on";
+  int count = 0;
+};
+
+int fail(const hotrack::Status& status) {
+  std::cerr << "hotrack synth: " << status.toString() << "\n";
+  return 1;
+}
+
+// Progress on stderr: a bar redrawn in place when stderr is a terminal, else a plain line every
+// 10 % (so that logs stay readable).
+class Progress {
+ public:
+  explicit Progress(std::int64_t total)
+      : total_(total > 0 ? total : 1), terminal_(::isatty(::fileno(stderr)) != 0) {}
+
+  void update(const std::string& stage, std::int64_t done_in_stage, std::int64_t stage_total) {
+    const std::int64_t done = offset_ + done_in_stage;
+    const int percent = static_cast<int>(100 * done / total_);
+    if (terminal_) {
+      if (percent == last_percent_ && done_in_stage != stage_total && stage == last_stage_) return;
+      constexpr int kWidth = 30;
+      const int filled = static_cast<int>(kWidth * done / total_);
+      std::string bar(filled, '#');
+      bar.resize(kWidth, '-');
+      std::fprintf(stderr, "\r[%s] %3d%%  %s %lld/%lld   ", bar.c_str(), percent, stage.c_str(),
+                   static_cast<long long>(done_in_stage), static_cast<long long>(stage_total));
+      std::fflush(stderr);
+    } else if (percent / 10 != last_percent_ / 10 || done == total_) {
+      std::fprintf(stderr, "hotrack synth: %3d%% (%s %lld/%lld)\n", percent, stage.c_str(),
+                   static_cast<long long>(done_in_stage), static_cast<long long>(stage_total));
+    }
+    last_percent_ = percent;
+    last_stage_ = stage;
+  }
+  /// The current stage is complete: the next one's frames come after it.
+  void finishStage(std::int64_t stage_total) { offset_ += stage_total; }
+  void finish() {
+    if (terminal_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  std::int64_t total_;
+  bool terminal_;
+  std::int64_t offset_ = 0;
+  int last_percent_ = -1;
+  std::string last_stage_;
+};
+
+int runBenchmark(const SynthOptions& o) {
+  hotrack::BenchmarkOptions options;
+  options.frames = o.frames;
+  options.seed = o.seed;
+  options.noise = o.noise == "on";
+  hotrack::Status valid = options.validate();
+  if (!valid.ok()) return fail(valid);
+
+  // The frame count of each sequence, for one bar over all six.
+  std::int64_t total = 0;
+  std::vector<int> counts;
+  for (hotrack::BenchmarkSequence kind : hotrack::allBenchmarkSequences()) {
+    auto script = hotrack::BenchmarkScript::create(kind);
+    if (!script) return fail(script.status());
+    counts.push_back(script->sequenceInfo(options).frames);
+    total += counts.back();
+  }
+  Progress progress(total);
+  options.progress = [&progress](const hotrack::SynthProgress& p) {
+    progress.update(p.stage, p.done, p.total);
+    return true;
+  };
+  const auto start = std::chrono::steady_clock::now();
+  int k = 0;
+  for (hotrack::BenchmarkSequence kind : hotrack::allBenchmarkSequences()) {
+    const std::string dir = o.out + "/" + hotrack::benchmarkSequenceName(kind);
+    hotrack::Status status = hotrack::writeBenchmarkSequence(kind, dir, options);
+    if (!status.ok()) {
+      progress.finish();
+      return fail(status);
+    }
+    progress.finishStage(counts[k++]);
+  }
+  progress.finish();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("wrote %d sequences (%lld frames) to %s in %.1f s\n", hotrack::kNumBenchmarkSequences,
+              static_cast<long long>(total), o.out.c_str(), seconds);
+  return 0;
+}
+
+int runTraining(const SynthOptions& o) {
+  hotrack::TrainingSetOptions options;
+  options.count = o.count;
+  options.seed = o.seed;
+  hotrack::Status valid = options.validate();
+  if (!valid.ok()) return fail(valid);
+  Progress progress(options.count);
+  options.progress = [&progress](const hotrack::SynthProgress& p) {
+    progress.update(p.stage, p.done, p.total);
+    return true;
+  };
+  const auto start = std::chrono::steady_clock::now();
+  hotrack::Status status = hotrack::writeTrainingSet(o.out, options);
+  progress.finish();
+  if (!status.ok()) return fail(status);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("wrote %d training images to %s in %.1f s\n", options.count, o.out.c_str(), seconds);
+  return 0;
+}
+
+}  // namespace
+
+Command addSynthCommand(CLI::App& app) {
+  auto options = std::make_shared<SynthOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "synth",
+      "Write synthetic data: the six scripted benchmark sequences, or a training set "
+      "for the hand-part forests");
+  sub->require_subcommand(1);
+
+  CLI::App* benchmark = sub->add_subcommand(
+      "benchmark", "Write DIR/Rigid, DIR/Rotate, DIR/Occlusion, DIR/Grasp1, DIR/Grasp2, DIR/Pinch");
+  benchmark->add_option("--out", options->out, "Output directory")->required();
+  benchmark->add_option("--seed", options->seed, "Seed of the sensor noise (default 1)");
+  benchmark
+      ->add_option("--frames", options->frames,
+                   "Frames per sequence; 0 (default): each script's own length, 300 to 500")
+      ->check(CLI::Range(0, 100000));
+  benchmark->add_option("--noise", options->noise, "Sensor noise: on (default) or off")
+      ->check(CLI::IsMember({"on", "off"}));
+
+  CLI::App* training = sub->add_subcommand(
+      "training", "Write a training set (depth, colour, labels in the sequence format) to DIR");
+  training->add_option("--out", options->out, "Output directory")->required();
+  training->add_option("--count", options->count, "Number of images, 1 to 10000000")
+      ->required()
+      ->check(CLI::Range(1, 10000000));
+  training->add_option("--seed", options->seed, "Seed of everything (default 1)");
+
+  return [options, benchmark, training] {
+    if (benchmark->parsed()) return runBenchmark(*options);
+    if (training->parsed()) return runTraining(*options);
+    std::cerr << "hotrack synth: give benchmark or training (see --help)\n";
+    return 2;
+  };
+}
+
+}  // namespace hotrack_cli

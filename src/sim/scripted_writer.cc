@@ -1,0 +1,145 @@
+// Writing the scripted benchmark sequences: render each frame, decide the ground truth's
+// visibility from the noise-free depth, add the sensor noise, write through SequenceWriter.
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "hotrack/synth.h"
+#include "sim/scripted_geometry.h"
+#include "sim/synth_random.h"
+
+namespace hotrack {
+inline namespace HOTRACK_ABI_NAMESPACE {
+
+namespace {
+
+// Stream identifiers of deriveSeed, so that no two uses of the user's seed coincide.
+constexpr std::uint64_t kBenchmarkNoiseStream = 0x4245'4E43'484E'0000ull;  // + kind
+
+std::string number(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+}  // namespace
+
+Status BenchmarkOptions::validate() const {
+  if (frames < 0 || frames > 100000)
+    return invalidArgument("frames = " + std::to_string(frames) +
+                           ": must be 0 (the script's length) or 1 to 100000");
+  if (!std::isfinite(fps) || fps < 1 || fps > 240)
+    return invalidArgument("fps = " + number(fps) + ": must be in [1, 240]");
+  HOTRACK_RETURN_IF_ERROR(camera.validate());
+  if (noise) {
+    const Status s = noise_options.validate();
+    if (!s.ok()) return s;
+  }
+  return Status();
+}
+
+std::vector<std::string> benchmarkExtraColumns() {
+  std::vector<std::string> names = {"hand_tx", "hand_ty", "hand_tz",
+                                    "hand_rx", "hand_ry", "hand_rz"};
+  for (int i = 0; i < kHandNumAngles; ++i)
+    names.push_back(std::string("hand_") + handDofName(kHandNumGlobalDofs + i));
+  for (const char* n :
+       {"object_qw", "object_qx", "object_qy", "object_qz", "object_tx", "object_ty", "object_tz"})
+    names.push_back(n);
+  return names;
+}
+
+Expected<AnnotatedPoints> benchmarkGroundTruthRow(
+    const HandModel& hand_model, const BenchmarkFrameState& state, const ObjectShapeSpec& object,
+    const CameraIntrinsics& camera, const std::uint16_t* rendered_depth_mm, std::int64_t frame) {
+  HandKinematics kin;
+  HOTRACK_RETURN_IF_ERROR(hand_model.evaluate(state.hand_pose, &kin, false));
+  AnnotatedPoints row;
+  row.frame = frame;
+  auto shown = [&](const Eigen::Vector3d& p) {
+    return rendered_depth_mm == nullptr || internal::pointVisible(camera, rendered_depth_mm, p);
+  };
+  for (int f = 0; f < kNumFingertips; ++f) {
+    const Eigen::Vector3d& tip = kin.fingertip(static_cast<HandFinger>(f));
+    if (shown(tip)) row.fingertips[f] = tip;
+  }
+  const auto corners = objectCornersLocal(object);
+  for (int c = 0; c < kNumCorners; ++c) {
+    if (!corners[c]) continue;
+    const Eigen::Vector3d p = state.cam_from_object * *corners[c];
+    if (shown(p)) row.corners[c] = p;
+  }
+  const std::array<double, kHandNumDofs> v = state.hand_pose.toVector();
+  for (double x : v) row.extra.emplace_back(x);
+  Eigen::Quaterniond q = state.cam_from_object.quaternion().normalized();
+  if (q.w() < 0) q.coeffs() *= -1.0;  // one of the two signs, fixed: w >= 0
+  for (double x : {q.w(), q.x(), q.y(), q.z()}) row.extra.emplace_back(x);
+  for (int i = 0; i < 3; ++i) row.extra.emplace_back(state.cam_from_object.translation[i]);
+  return row;
+}
+
+Status writeBenchmarkSequence(BenchmarkSequence kind, const std::string& dir,
+                              const BenchmarkOptions& options) {
+  HOTRACK_RETURN_IF_ERROR(options.validate());
+  auto script = BenchmarkScript::create(kind);
+  if (!script) return script.status();
+  const std::string name = benchmarkSequenceName(kind);
+  const SequenceInfo info = script->sequenceInfo(options);
+  auto writer = SequenceWriter::create(dir, info);
+  if (!writer) return writer.status();
+  auto renderer = Renderer::create(options.camera);
+  if (!renderer) return renderer.status();
+  SensorNoiseOptions noise = options.noise_options;
+  noise.enabled = options.noise && noise.enabled;
+  if (noise.focal_length_px <= 0) noise.focal_length_px = options.camera.fx;
+
+  PointTable table;
+  table.extra_columns = benchmarkExtraColumns();
+  RgbdFrame frame;
+  std::vector<std::uint8_t> labels;
+  std::vector<std::uint16_t> clean_depth;
+  const std::size_t pixels = std::size_t(options.camera.width) * options.camera.height;
+  for (int i = 0; i < info.frames; ++i) {
+    const double t = i / options.fps;
+    auto scene = script->sceneAt(t);
+    if (!scene) return scene.status().withContext(name + " frame " + std::to_string(i));
+    HOTRACK_RETURN_IF_ERROR(renderer->render(*scene, &frame, &labels)
+                                .withContext(name + " frame " + std::to_string(i)));
+    clean_depth.assign(frame.depthData(), frame.depthData() + pixels);
+    BenchmarkFrameState state;
+    state.hand_pose = scene->hand_pose;
+    state.cam_from_object = scene->cam_from_object;
+    auto row = benchmarkGroundTruthRow(script->handModel(), state, script->object(), options.camera,
+                                       clean_depth.data(), i);
+    if (!row) return row.status();
+    table.rows.push_back(std::move(*row));
+    if (noise.enabled) {
+      const std::uint64_t seed = internal::deriveSeed(
+          options.seed, kBenchmarkNoiseStream + static_cast<std::uint64_t>(kind), i);
+      HOTRACK_RETURN_IF_ERROR(applySensorNoise(noise, seed, &frame));
+    }
+    frame.index = i;
+    frame.timestamp_s = t;
+    RgbdFrameView view = frame.view();
+    if (!options.write_color) view.color = ColorImageView();
+    HOTRACK_RETURN_IF_ERROR((*writer)->write(view, options.write_labels ? labels.data() : nullptr));
+    if (options.progress && !options.progress(SynthProgress{name, i + 1, info.frames}))
+      return Status(StatusCode::kFailedPrecondition,
+                    name + ": stopped by the caller after " + std::to_string(i + 1) + " frames");
+  }
+  (*writer)->setGroundTruth(std::move(table));
+  HOTRACK_RETURN_IF_ERROR((*writer)->finish());
+  return script->handModel().save(dir + "/hand_model.yaml");
+}
+
+Status writeBenchmark(const std::string& dir, const BenchmarkOptions& options) {
+  HOTRACK_RETURN_IF_ERROR(options.validate());
+  for (BenchmarkSequence kind : allBenchmarkSequences()) {
+    HOTRACK_RETURN_IF_ERROR(
+        writeBenchmarkSequence(kind, dir + "/" + benchmarkSequenceName(kind), options));
+  }
+  return Status();
+}
+
+}  // namespace HOTRACK_ABI_NAMESPACE
+}  // namespace hotrack

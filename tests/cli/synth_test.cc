@@ -1,0 +1,66 @@
+// `hotrack synth` run as outside scripts run it: a process, its exit code, its output files.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "cli/cli_runner.h"
+#include "hotrack/sequence.h"
+#include "support/test_support.h"
+
+using hotrack_test::TempDir;
+namespace fs = std::filesystem;
+
+using hotrack_test::CliRun;
+using hotrack_test::runCli;
+
+TEST(SynthCommand, BenchmarkWritesTheSixSequences) {
+  TempDir scratch("cli-synth"), dir("cli-synth-bench");
+  const CliRun run =
+      runCli("synth benchmark --out '" + dir.path() + "' --frames 3 --seed 9 --noise off", scratch);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  // Not a terminal: plain progress lines, ending at 100 %.
+  EXPECT_NE(run.err.find("100%"), std::string::npos) << run.err;
+  EXPECT_EQ(run.err.find('\r'), std::string::npos);
+  for (const char* name : {"Rigid", "Rotate", "Occlusion", "Grasp1", "Grasp2", "Pinch"}) {
+    auto source = hotrack::ImageSequenceSource::open(dir.file(name));
+    ASSERT_TRUE(source.ok()) << name << ": " << source.status().toString();
+    EXPECT_EQ((*source)->frameCount(), 3) << name;
+    EXPECT_TRUE((*source)->hasGroundTruth()) << name;
+    EXPECT_TRUE((*source)->hasLabels()) << name;
+  }
+}
+
+TEST(SynthCommand, TrainingWritesASet) {
+  TempDir scratch("cli-synth"), dir("cli-synth-train");
+  const CliRun run =
+      runCli("synth training --out '" + dir.path() + "' --count 4 --seed 2", scratch);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  auto source = hotrack::ImageSequenceSource::open(dir.path());
+  ASSERT_TRUE(source.ok()) << source.status().toString();
+  EXPECT_EQ((*source)->frameCount(), 4);
+  EXPECT_TRUE(fs::exists(dir.file("training.yaml")));
+}
+
+TEST(SynthCommand, BadCommandLinesFailWithAMessage) {
+  TempDir scratch("cli-synth");
+  CliRun run = runCli("synth", scratch);
+  EXPECT_NE(run.exit_code, 0);
+  run = runCli("synth benchmark", scratch);
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.err.find("--out"), std::string::npos) << run.err;
+  run = runCli("synth benchmark --out /tmp/x --noise maybe", scratch);
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_FALSE(run.signalled);
+  run = runCli("synth training --out /tmp/x", scratch);
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.err.find("--count"), std::string::npos) << run.err;
+  run = runCli("synth training --out /tmp/x --count 0", scratch);
+  EXPECT_NE(run.exit_code, 0);
+  // A directory that cannot be created: a library error, exit 1, on stderr.
+  TempDir blocked("cli-synth-blocked");
+  hotrack_test::writeTextFile(blocked.file("file"), "not a directory");
+  run = runCli("synth benchmark --frames 1 --out '" + blocked.file("file") + "'", scratch);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("hotrack synth:"), std::string::npos) << run.err;
+}
