@@ -1,8 +1,7 @@
 // Colour-based object segmentation (§3) on synthetic scenes built pixel by pixel: IoU against
 // the true object mask, clean and noisy, hue wrap-around, clean-up, hand depth without object.
 //
-// TODO(renderer issue): add the same IoU test on rendered frames from src/sim (>= 0.95 without
-// noise, >= 0.9 with noise) when the renderer lands.
+// The same check on rendered frames is in rendered_segmentation_test.cc.
 #include <gtest/gtest.h>
 #include <hotrack/segmentation.h>
 
