@@ -561,6 +561,35 @@ TEST(Renderer, ReusedOutputsGiveTheSameImages) {
   EXPECT_TRUE(renderer->render(scene, &frame, nullptr).ok());
 }
 
+// A hand reaching behind the camera, or wholly behind it, or a one-pixel camera: drawn where
+// it is in front, never a crash.
+TEST(Renderer, ScenesAroundTheCameraRender) {
+  const HandModel model;
+  for (const double z : {60.0, 0.0, -400.0}) {
+    RenderScene scene;
+    scene.hand_model = &model;
+    scene.hand_pose = frontalPose(z);
+    const Rendered r = render(scene);
+    for (int i = 0; i < 320 * 240; ++i) {
+      ASSERT_EQ(r.labels[i] == 0, r.frame.depthData()[i] == 0) << i;
+    }
+    if (z < 0) {
+      EXPECT_EQ(std::count(r.labels.begin(), r.labels.end(), 0), 320 * 240) << z;
+    }
+  }
+  CameraIntrinsics one;
+  one.width = one.height = 1;
+  one.fx = one.fy = 1;
+  one.cx = one.cy = 0;
+  RenderScene ball;
+  ball.object.shape = ObjectShape::kSphere;
+  ball.object.size_mm = Eigen::Vector3d(10, 0, 0);
+  ball.cam_from_object.translation = Eigen::Vector3d(0, 0, 100);
+  const Rendered r = render(ball, one);
+  EXPECT_EQ(r.depth(0, 0), 95);
+  EXPECT_EQ(r.label(0, 0), static_cast<int>(PartLabel::kObject));
+}
+
 // ---- Errors ----
 
 TEST(Renderer, BadCameraIsAnError) {
