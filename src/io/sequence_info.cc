@@ -21,85 +21,27 @@ std::string numberText(double v) {
   return out.str();
 }
 
-// Reads typed values out of a FileStorage tree; each error names the file and the dotted key.
-class YamlReader {
- public:
-  explicit YamlReader(std::string file) : file_(std::move(file)) {}
-
-  Status error(const std::string& key, const std::string& what) const {
-    return parseError(file_ + ": key '" + key + "' " + what);
-  }
-
-  Status node(const cv::FileNode& parent, const char* name, const std::string& key, bool required,
-              cv::FileNode* out) const {
-    *out = parent.isMap() ? parent[name] : cv::FileNode();
-    if (out->isNone() && required) return error(key, "is missing");
-    return Status();
-  }
-
-  Status integer(const cv::FileNode& n, const std::string& key, int* out) const {
-    if (n.isInt()) {
-      *out = static_cast<int>(n);
-      return Status();
-    }
-    if (n.isReal()) {
-      const double v = static_cast<double>(n);
-      if (v == std::floor(v) && std::abs(v) < 2e9) {
-        *out = static_cast<int>(v);
-        return Status();
-      }
-    }
-    return error(key, "must be an integer");
-  }
-
-  Status real(const cv::FileNode& n, const std::string& key, double* out) const {
-    if (!n.isInt() && !n.isReal()) return error(key, "must be a number");
-    *out = static_cast<double>(n);
-    if (!std::isfinite(*out)) return error(key, "must be a finite number");
-    return Status();
-  }
-
-  Status string(const cv::FileNode& n, const std::string& key, std::string* out) const {
-    if (!n.isString()) return error(key, "must be a string");
-    *out = static_cast<std::string>(n);
-    return Status();
-  }
-
-  // A sequence of exactly `count` numbers.
-  Status reals(const cv::FileNode& n, const std::string& key, int count, double* out) const {
-    if (!n.isSeq()) return error(key, "must be a sequence of " + std::to_string(count) + " numbers");
-    if (static_cast<int>(n.size()) != count)
-      return error(key, "has " + std::to_string(n.size()) + " values, expected " +
-                            std::to_string(count));
-    for (int i = 0; i < count; ++i) {
-      HOTRACK_RETURN_IF_ERROR(real(n[i], key + "[" + std::to_string(i) + "]", &out[i]));
-    }
-    return Status();
-  }
-
- private:
-  std::string file_;
-};
+using internal::YamlReader;
 
 Status readInfo(const cv::FileStorage& storage, const YamlReader& yaml, SequenceInfo* info) {
   const cv::FileNode root = storage.root();
   if (!root.isMap()) return yaml.error("(root)", "must be a map of keys");
   cv::FileNode n;
 
-  HOTRACK_RETURN_IF_ERROR(yaml.node(root, "format_version", "format_version", true, &n));
+  HOTRACK_RETURN_IF_ERROR(yaml.child(root, "format_version", "format_version", true, &n));
   HOTRACK_RETURN_IF_ERROR(yaml.integer(n, "format_version", &info->format_version));
   if (info->format_version != 1)
     return yaml.error("format_version",
                       "is " + std::to_string(info->format_version) +
                           ": this library reads format_version 1 only");
 
-  HOTRACK_RETURN_IF_ERROR(yaml.node(root, "fps", "fps", true, &n));
+  HOTRACK_RETURN_IF_ERROR(yaml.child(root, "fps", "fps", true, &n));
   HOTRACK_RETURN_IF_ERROR(yaml.real(n, "fps", &info->fps));
-  HOTRACK_RETURN_IF_ERROR(yaml.node(root, "depth_scale_mm", "depth_scale_mm", true, &n));
+  HOTRACK_RETURN_IF_ERROR(yaml.child(root, "depth_scale_mm", "depth_scale_mm", true, &n));
   HOTRACK_RETURN_IF_ERROR(yaml.real(n, "depth_scale_mm", &info->depth_scale_mm));
 
   cv::FileNode camera;
-  HOTRACK_RETURN_IF_ERROR(yaml.node(root, "camera", "camera", true, &camera));
+  HOTRACK_RETURN_IF_ERROR(yaml.child(root, "camera", "camera", true, &camera));
   if (!camera.isMap()) return yaml.error("camera", "must be a map");
   struct IntKey {
     const char* name;
@@ -107,7 +49,7 @@ Status readInfo(const cv::FileStorage& storage, const YamlReader& yaml, Sequence
   } int_keys[] = {{"width", &info->camera.width}, {"height", &info->camera.height}};
   for (const IntKey& k : int_keys) {
     const std::string key = std::string("camera.") + k.name;
-    HOTRACK_RETURN_IF_ERROR(yaml.node(camera, k.name, key, true, &n));
+    HOTRACK_RETURN_IF_ERROR(yaml.child(camera, k.name, key, true, &n));
     HOTRACK_RETURN_IF_ERROR(yaml.integer(n, key, k.value));
   }
   struct RealKey {
@@ -119,27 +61,27 @@ Status readInfo(const cv::FileStorage& storage, const YamlReader& yaml, Sequence
                    {"cy", &info->camera.cy}};
   for (const RealKey& k : real_keys) {
     const std::string key = std::string("camera.") + k.name;
-    HOTRACK_RETURN_IF_ERROR(yaml.node(camera, k.name, key, true, &n));
+    HOTRACK_RETURN_IF_ERROR(yaml.child(camera, k.name, key, true, &n));
     HOTRACK_RETURN_IF_ERROR(yaml.real(n, key, k.value));
   }
 
   cv::FileNode hand;
-  HOTRACK_RETURN_IF_ERROR(yaml.node(root, "hand", "hand", true, &hand));
+  HOTRACK_RETURN_IF_ERROR(yaml.child(root, "hand", "hand", true, &hand));
   if (!hand.isMap()) return yaml.error("hand", "must be a map");
   std::string text;
-  HOTRACK_RETURN_IF_ERROR(yaml.node(hand, "side", "hand.side", true, &n));
+  HOTRACK_RETURN_IF_ERROR(yaml.child(hand, "side", "hand.side", true, &n));
   HOTRACK_RETURN_IF_ERROR(yaml.string(n, "hand.side", &text));
   auto side = parseHandSide(text);
   if (!side) return yaml.error("hand.side", "is '" + text + "': must be 'left' or 'right'");
   info->hand_side = *side;
-  HOTRACK_RETURN_IF_ERROR(yaml.node(hand, "scale", "hand.scale", false, &n));
+  HOTRACK_RETURN_IF_ERROR(yaml.child(hand, "scale", "hand.scale", false, &n));
   if (!n.isNone()) HOTRACK_RETURN_IF_ERROR(yaml.real(n, "hand.scale", &info->hand_scale));
 
   cv::FileNode object;
-  HOTRACK_RETURN_IF_ERROR(yaml.node(root, "object", "object", false, &object));
+  HOTRACK_RETURN_IF_ERROR(yaml.child(root, "object", "object", false, &object));
   if (!object.isNone()) {
     if (!object.isMap()) return yaml.error("object", "must be a map");
-    HOTRACK_RETURN_IF_ERROR(yaml.node(object, "shape", "object.shape", false, &n));
+    HOTRACK_RETURN_IF_ERROR(yaml.child(object, "shape", "object.shape", false, &n));
     if (!n.isNone()) {
       HOTRACK_RETURN_IF_ERROR(yaml.string(n, "object.shape", &text));
       auto shape = parseObjectShape(text);
@@ -147,14 +89,14 @@ Status readInfo(const cv::FileStorage& storage, const YamlReader& yaml, Sequence
         return yaml.error("object.shape", "is '" + text + "': must be box, cylinder or sphere");
       info->object.shape = *shape;
       if (info->object.sizeCount() > 0) {
-        HOTRACK_RETURN_IF_ERROR(yaml.node(object, "size_mm", "object.size_mm", true, &n));
+        HOTRACK_RETURN_IF_ERROR(yaml.child(object, "size_mm", "object.size_mm", true, &n));
         HOTRACK_RETURN_IF_ERROR(
             yaml.reals(n, "object.size_mm", info->object.sizeCount(), info->object.size_mm.data()));
       }
     }
     cv::FileNode low, high;
-    HOTRACK_RETURN_IF_ERROR(yaml.node(object, "hsv_low", "object.hsv_low", false, &low));
-    HOTRACK_RETURN_IF_ERROR(yaml.node(object, "hsv_high", "object.hsv_high", false, &high));
+    HOTRACK_RETURN_IF_ERROR(yaml.child(object, "hsv_low", "object.hsv_low", false, &low));
+    HOTRACK_RETURN_IF_ERROR(yaml.child(object, "hsv_high", "object.hsv_high", false, &high));
     if (low.isNone() != high.isNone())
       return yaml.error(low.isNone() ? "object.hsv_low" : "object.hsv_high",
                         "is missing: give both hsv_low and hsv_high or neither");
@@ -174,7 +116,7 @@ Status readInfo(const cv::FileStorage& storage, const YamlReader& yaml, Sequence
     }
   }
 
-  HOTRACK_RETURN_IF_ERROR(yaml.node(root, "frames", "frames", true, &n));
+  HOTRACK_RETURN_IF_ERROR(yaml.child(root, "frames", "frames", true, &n));
   HOTRACK_RETURN_IF_ERROR(yaml.integer(n, "frames", &info->frames));
   return Status();
 }

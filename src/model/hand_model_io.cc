@@ -29,73 +29,7 @@ namespace {
 
 constexpr int kFormatVersion = 1;
 
-// Typed reads out of a FileStorage tree; each error names the file and the dotted key.
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  Status error(const std::string& key, const std::string& what) const {
-    return parseError(file_ + ": key '" + key + "' " + what);
-  }
-
-  // parent[name]; a missing key is an error when required (else *out is a none node).
-  Status child(const cv::FileNode& parent, const char* name, const std::string& key, bool required,
-               cv::FileNode* out) const {
-    *out = parent.isMap() ? parent[name] : cv::FileNode();
-    if (out->isNone() && required) return error(key, "is missing");
-    return Status();
-  }
-
-  Status real(const cv::FileNode& n, const std::string& key, double* out) const {
-    if (!n.isInt() && !n.isReal()) return error(key, "must be a number");
-    *out = static_cast<double>(n);
-    if (!std::isfinite(*out)) return error(key, "must be a finite number");
-    return Status();
-  }
-
-  Status integer(const cv::FileNode& n, const std::string& key, int* out) const {
-    double v = 0;
-    HOTRACK_RETURN_IF_ERROR(real(n, key, &v));
-    if (v != std::floor(v) || std::abs(v) > 2e9) return error(key, "must be an integer");
-    *out = static_cast<int>(v);
-    return Status();
-  }
-
-  Status string(const cv::FileNode& n, const std::string& key, std::string* out) const {
-    if (!n.isString()) return error(key, "must be a string");
-    *out = static_cast<std::string>(n);
-    return Status();
-  }
-
-  // A sequence of exactly `count` numbers.
-  Status reals(const cv::FileNode& n, const std::string& key, int count, double* out) const {
-    if (!n.isSeq())
-      return error(key, "must be a sequence of " + std::to_string(count) + " numbers");
-    if (n.size() != std::size_t(count))
-      return error(
-          key, "has " + std::to_string(n.size()) + " values, expected " + std::to_string(count));
-    for (int i = 0; i < count; ++i)
-      HOTRACK_RETURN_IF_ERROR(real(n[i], key + "[" + std::to_string(i) + "]", &out[i]));
-    return Status();
-  }
-
-  Status vector3(const cv::FileNode& n, const std::string& key, Eigen::Vector3d* out) const {
-    return reals(n, key, 3, out->data());
-  }
-
-  // A required key of a map, read with one of the typed reads above.
-  template <typename T, typename Read>
-  Status field(const cv::FileNode& map, const char* name, const std::string& prefix, T* out,
-               Read read) const {
-    const std::string key = prefix + name;
-    cv::FileNode n;
-    HOTRACK_RETURN_IF_ERROR(child(map, name, key, true, &n));
-    return (this->*read)(n, key, out);
-  }
-
- private:
-  std::string file_;
-};
+using Reader = internal::YamlReader;
 
 Status readBones(const cv::FileNode& root, const Reader& in, std::vector<HandBoneSpec>* bones) {
   cv::FileNode seq;
