@@ -123,11 +123,13 @@ int main(int argc, char** argv) {
     hotrack::Status status = (*source)->next(&frame);
     if (status.code() == hotrack::StatusCode::kEndOfStream) break;
     if (check(status)) return 1;
-    // The depth at the ball's projected centre is its front surface: centre depth − radius.
+    // The ray through the ball's centre meets its surface at centre · (1 − r/|centre|); its depth
+    // is that point's z. The pixel's own ray is up to half a pixel off, and depth is whole mm.
     const Eigen::Vector3d ball = *table->find(i)->corners[0];
     const Eigen::Vector2d px = info.camera.project(ball);
     const double depth = frame.view().depthMm(int(std::lround(px.x())), int(std::lround(px.y())));
-    largest_error = std::max(largest_error, std::abs(depth - (ball.z() - kBallRadiusMm)));
+    const double expected = ball.z() * (1.0 - kBallRadiusMm / ball.norm());
+    largest_error = std::max(largest_error, std::abs(depth - expected));
   }
   std::printf("read %lld frames of %dx%d back; ball surface depth agrees with the ground truth "
               "to %.2f mm\n",
