@@ -7,26 +7,12 @@
 #include <random>
 
 #include "hotrack/hand_model.h"
+#include "model/hand_test_poses.h"
 
 namespace hotrack {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-HandPose randomPose(const HandModel& model, std::mt19937_64& rng) {
-  std::normal_distribution<double> normal(0, 1);
-  std::uniform_real_distribution<double> unit(0, 1);
-  HandPose pose;
-  pose.translation =
-      Eigen::Vector3d(400 * unit(rng) - 200, 400 * unit(rng) - 200, 300 + 500 * unit(rng));
-  Eigen::Quaterniond q(normal(rng), normal(rng), normal(rng), normal(rng));
-  pose.rotation = q.normalized().toRotationMatrix();
-  for (int i = 0; i < kHandNumAngles; ++i) {
-    const HandAngleLimit& l = model.limit(i);
-    pose.angles[i] = l.lower + (l.upper - l.lower) * unit(rng);
-  }
-  return pose;
-}
 
 // All 51 points (keypoints, then Gaussian centres) of a pose.
 std::array<Eigen::Vector3d, kHandNumPoints> points(const HandModel& model, const HandPose& pose) {

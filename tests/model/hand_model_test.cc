@@ -1,6 +1,7 @@
 // The hand skeleton and its Gaussians: rest pose worked out by hand, size, joint directions,
 // left/right mirror, limits and clamping, the Gaussians' DOF sets (Eq. 11), validation.
 #include "hotrack/hand_model.h"
+#include "model/hand_test_poses.h"
 
 #include <gtest/gtest.h>
 
@@ -24,23 +25,6 @@ HandKinematics evaluate(const HandModel& model, const HandPose& pose) {
   const Status status = model.evaluate(pose, &out, false);
   EXPECT_TRUE(status.ok()) << status.toString();
   return out;
-}
-
-// A random rotation (uniform unit quaternion), translation in front of the camera and angles
-// inside the limits.
-HandPose randomPose(const HandModel& model, std::mt19937_64& rng) {
-  std::normal_distribution<double> normal(0, 1);
-  std::uniform_real_distribution<double> unit(0, 1);
-  HandPose pose;
-  pose.translation =
-      Eigen::Vector3d(400 * unit(rng) - 200, 400 * unit(rng) - 200, 300 + 500 * unit(rng));
-  Eigen::Quaterniond q(normal(rng), normal(rng), normal(rng), normal(rng));
-  pose.rotation = q.normalized().toRotationMatrix();
-  for (int i = 0; i < kHandNumAngles; ++i) {
-    const HandAngleLimit& l = model.limit(i);
-    pose.angles[i] = l.lower + (l.upper - l.lower) * unit(rng);
-  }
-  return pose;
 }
 
 void expectNear(const Eigen::Vector3d& actual, const Eigen::Vector3d& expected, double tol,
