@@ -33,8 +33,10 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(HotrackCompilerOptions)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(Threads REQUIRED)
+# Highway: portable SIMD with run-time dispatch for the energy kernels (Debian libhwy-dev).
+find_package(hwy REQUIRED)
 
 add_subdirectory(src)
 

@@ -4,7 +4,7 @@ include(CMakePackageConfigHelpers)
 
 # Library modules: one folder each. A module's sources are every .cc file in it,
 # so adding a file to a module needs no edit here.
-set(HOTRACK_MODULES core io eval model gmm segmentation sim)
+set(HOTRACK_MODULES core io eval model gmm segmentation sim energy optim classify tracker)
 set(HOTRACK_SOURCES "")
 foreach(module IN LISTS HOTRACK_MODULES)
   file(GLOB _module_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cc")
@@ -28,7 +28,8 @@ target_include_directories(hotrack_objects
     ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(hotrack_objects
   PUBLIC Eigen3::Eigen opencv_core
-  PRIVATE opencv_imgproc opencv_imgcodecs Threads::Threads hotrack_warnings)
+  PRIVATE opencv_imgproc opencv_imgcodecs Threads::Threads hwy::hwy hwy::hwy_contrib
+          hotrack_warnings)
 if(HOTRACK_CLANG_TIDY_COMMAND)
   set_target_properties(hotrack_objects PROPERTIES CXX_CLANG_TIDY "${HOTRACK_CLANG_TIDY_COMMAND}")
 endif()
@@ -49,7 +50,7 @@ target_include_directories(hotrack PUBLIC
 target_compile_features(hotrack PUBLIC cxx_std_17)
 target_link_libraries(hotrack
   PUBLIC Eigen3::Eigen opencv_core
-  PRIVATE opencv_imgproc opencv_imgcodecs Threads::Threads)
+  PRIVATE opencv_imgproc opencv_imgcodecs Threads::Threads hwy::hwy hwy::hwy_contrib)
 
 generate_export_header(hotrack
   BASE_NAME HOTRACK
@@ -66,7 +67,8 @@ add_library(hotrack_internal STATIC $<TARGET_OBJECTS:hotrack_objects>)
 target_include_directories(hotrack_internal PUBLIC
   ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(hotrack_internal PUBLIC
-  Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads)
+  Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads hwy::hwy
+  hwy::hwy_contrib)
 
 if(HOTRACK_BUILD_TOOLS)
   add_subdirectory(cli)

@@ -1,0 +1,304 @@
+// hotrack/energy.h — the tracking energies of Sridhar et al., ECCV 2016, §6–7, Eq. (2)–(11):
+// one class per term behind one interface, each giving its value and, optionally, its analytic
+// gradient with respect to the scene's 32 parameters (26 hand, 6 object).
+//
+//   E_a  AlignmentTerm   Eq. (5)  ∫ (M_dh − M_h)² + (M_do − M_o)², model weights w_i = f_i
+//   E_s  SemanticTerm    Eq. (6)  label-matched attraction, cut-off r_max, best-class probability
+//   E_p  JointLimitTerm  Eq. (8)  soft joint limits
+//   E_t  TemporalTerm    Eq. (9)  constant velocity from the last two poses
+//   E_c  ContactTerm     Eq. (10) touch constraints between fingertips and the object
+//   E_o  OcclusionTerm   Eq. (11) occluded hand parts keep their joint angles
+//   E_align = E_a + w_p E_p + w_t E_t + w_c E_c + w_o E_o   (Eq. 3)
+//   E_label = E_a + w_s E_s + w_p E_p                       (Eq. 4)
+//   E_val   = E_a + w_p E_p                                 (§6)
+//
+// Parameters and gradients. The 32 parameters are the hand's 26 DOFs (hand_model.h: translation
+// mm, rotation increment rad, 20 joint angles rad) then the object's 6 (translation mm, rotation
+// increment rad; object_model.h). A gradient is dE/dδ at δ = 0 for the increment of
+// ScenePose::applyIncrement, so a step −h·g is applied with applyIncrement(−h·g).
+//
+// Units: millimetres and radians throughout, as the paper's weights assume; E_a and E_s are in
+// mm³ and mm² (integrals of unnormalised Gaussians, squared distances), E_p, E_o in rad² (and mm²
+// for the translations in E_t), E_c in mm⁴.
+//
+// Threads: a term object keeps its own scratch buffers, so one object must not be evaluated
+// from two threads at once; give each thread (each proposal) its own objects. The inputs are
+// only read.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hotrack/data_mixture.h"
+#include "hotrack/export.h"
+#include "hotrack/hand_model.h"
+#include "hotrack/object_model.h"
+#include "hotrack/pose.h"
+#include "hotrack/status.h"
+
+namespace hotrack {
+namespace internal {  // private: the posed model and gradient buffers (src/energy/)
+class PosedScene;
+class SceneGradient;
+}  // namespace internal
+
+inline namespace HOTRACK_ABI_NAMESPACE {
+
+/// |X|: 26 hand then 6 object parameters.
+inline constexpr int kSceneNumParams = kHandNumDofs + kObjectDof;
+/// The index of object parameter k (0–5) in a 32-vector.
+inline constexpr int kSceneObjectOffset = kHandNumDofs;
+
+/// The scene's parameters X: the hand's pose and the object's.
+struct HOTRACK_EXPORT ScenePose {
+  HandPose hand;
+  RigidPose object;  ///< cam_from_object
+
+  /// Applies δ (32 values): hand.applyIncrement(δ[0..25]), then the object's increment
+  /// δ[26..31] (object_model.h: translation, then rotation about the object's origin). Error
+  /// (pose unchanged) when delta is null or a value is not finite.
+  Status applyIncrement(const double* delta);
+  /// The pose as 32 numbers: HandPose::toVector(), then the object's translation and
+  /// axis-angle rotation. For logging and the tracked CSV; not an increment.
+  std::array<double, kSceneNumParams> toVector() const;
+  /// False when any value is NaN or infinite.
+  bool finite() const;
+};
+
+/// A touch constraint of E_c (Eq. 10): the fingertip Gaussian `hand_gaussian` (0–29) should be
+/// `target_mm` (t_d) from the object Gaussian `object_gaussian`.
+struct TouchConstraint {
+  int hand_gaussian = 0;
+  int object_gaussian = 0;
+  double target_mm = 0;
+};
+
+struct HOTRACK_EXPORT TouchOptions {
+  /// δ_R / t_d: a contact is released when its Gaussians are farther apart than this times
+  /// t_d; > 1 so contacts do not flicker (§7: "δ_R > t_d"). Default 1.25, range (1, 10].
+  double release_factor = 1.25;
+  /// ok, or an error naming the field ("touch.release_factor = 1: must be in (1, 10]").
+  Status validate() const;
+};
+
+/// The set T of E_c, kept across frames (§7). Reuse one per tracker; it does not allocate once
+/// it has held its largest set (at most 5 fingertips × the object's Gaussians).
+class HOTRACK_EXPORT TouchSet {
+ public:
+  /// Updates the set from the last pose: keeps each contact until its distance exceeds
+  /// release_factor · t_d, and adds (k, l, t_d = σ_k + σ_l) for every fingertip Gaussian k
+  /// closer than σ_k + σ_l to object Gaussian l. `object_gaussians` are in the camera frame (the
+  /// object model's order); nullptr with count 0 clears the set (no object).
+  Status update(const HandModel& hand_model, const HandKinematics& hand,
+                const IsotropicGaussian* object_gaussians, int object_count,
+                const TouchOptions& options = {});
+  void clear() { constraints_.clear(); }
+  const std::vector<TouchConstraint>& constraints() const { return constraints_; }
+
+ private:
+  std::vector<TouchConstraint> constraints_;
+};
+
+/// Everything an energy reads that stays fixed while one frame is optimised. Non-owning: the
+/// pointed-to objects must outlive the evaluations.
+struct HOTRACK_EXPORT EnergyInputs {
+  const HandModel* hand_model = nullptr;      ///< required
+  const ObjectModel* object_model = nullptr;  ///< null or empty: no object in the scene
+  const DataMixture* hand_data = nullptr;     ///< M_dh; null: empty
+  const DataMixture* object_data = nullptr;   ///< M_do; null: empty
+  /// f_i of the 30 hand Gaussians, [0, 1] (VisibilityMap::visibility()); null: all 1.
+  const float* hand_visibility = nullptr;
+  /// f_i of the object's Gaussians, [0, 1], model order; null: all 1.
+  const float* object_visibility = nullptr;
+  /// f̂_i of the 30 hand Gaussians, [0, 1] (VisibilityMap::occlusionWeights()); null: all 1,
+  /// which switches E_o off.
+  const float* occlusion_weights = nullptr;
+  /// X_{t−1}: the last frame's result (E_t, E_o).
+  ScenePose previous;
+  /// X_{t−2}: the one before (E_t). Set it equal to `previous` when there is no history: E_t
+  /// then damps the change from the last pose.
+  ScenePose before_previous;
+  /// The touch set T (E_c); null with count 0: none.
+  const TouchConstraint* touches = nullptr;
+  int touch_count = 0;
+  /// The constant data–data part of E_a, ∫ M_dh² + ∫ M_do² (dataSelfOverlap). It does not move
+  /// the optimum; it makes E_a the true integral (≥ 0) for reporting. Default 0.
+  double data_self_overlap = 0;
+
+  /// ok, or an error naming what is wrong: a missing hand model, a mixture whose arrays are not
+  /// padded, a touch index out of range, a non-finite previous pose.
+  Status validate() const;
+};
+
+/// ∫ M_dh² + ∫ M_do² of the two data mixtures (either may be null), for
+/// EnergyInputs::data_self_overlap. Costs one data × data pass; compute it once per frame.
+HOTRACK_EXPORT double dataSelfOverlap(const DataMixture* hand_data,
+                                      const DataMixture* object_data);
+
+/// How the pair loops of E_a and E_s are computed.
+enum class EnergyPrecision {
+  kFast,       ///< single-precision SIMD kernels, dispatched at run time (default)
+  kReference,  ///< plain double-precision loops: slow, for checking the fast ones
+};
+
+/// The options of the individual terms.
+struct HOTRACK_EXPORT EnergyOptions {
+  /// r_max of E_s (Eq. 7), mm; > 0, default 300 (§7: 30 cm).
+  double semantic_cutoff_mm = 300.0;
+  EnergyPrecision precision = EnergyPrecision::kFast;
+  /// ok, or an error naming the field ("energy.semantic_cutoff_mm = 0: must be > 0").
+  Status validate() const;
+};
+
+/// One energy term, or a weighted sum of terms. Not copyable (it owns scratch buffers).
+class HOTRACK_EXPORT EnergyTerm {
+ public:
+  virtual ~EnergyTerm();
+  EnergyTerm(const EnergyTerm&) = delete;
+  EnergyTerm& operator=(const EnergyTerm&) = delete;
+
+  /// "alignment", "semantic", "joint_limits", "temporal", "contact", "occlusion", or the name
+  /// of a combined energy ("align", "label", "val").
+  virtual const char* name() const = 0;
+
+  /// E(X) into *value; when gradient is not null, dE/dδ (32 values) into it. No heap
+  /// allocation once the term has seen the largest mixture. Errors (nothing written): invalid
+  /// inputs (EnergyInputs::validate), a pose that is not finite, a null value.
+  Status evaluate(const EnergyInputs& inputs, const ScenePose& pose, double* value,
+                  double* gradient);
+
+  /// For CombinedEnergy and the library: adds weight · E to the return value's sum and
+  /// weight · dE/d(means, parameters) into *gradient (null: value only). Returns E unweighted.
+  virtual double accumulate(const internal::PosedScene& scene, double weight,
+                            internal::SceneGradient* gradient) = 0;
+
+ protected:
+  EnergyTerm();
+
+ private:
+  std::unique_ptr<internal::PosedScene> scene_;
+  std::unique_ptr<internal::SceneGradient> gradient_;
+};
+
+/// E_a, Eq. (5), in closed form: for the hand (and likewise the object)
+///   Σ_ij f_i f_j O(h_i, h_j) − 2 Σ_ij f_i O(h_i, d_j) + data_self_overlap,
+/// O the overlap integral of two unnormalised isotropic Gaussians (pair_kernels.h).
+/// The object is rigid, so its model–model part depends only on the weights f_i: it is
+/// computed once and reused while the object model and its weights stay the same.
+class HOTRACK_EXPORT AlignmentTerm final : public EnergyTerm {
+ public:
+  explicit AlignmentTerm(const EnergyOptions& options = {});
+  const char* name() const override { return "alignment"; }
+  double accumulate(const internal::PosedScene& scene, double weight,
+                    internal::SceneGradient* gradient) override;
+
+ private:
+  double objectSelfOverlap(const internal::PosedScene& scene);
+
+  EnergyOptions options_;
+  std::vector<double> row_value_, row_grad_;
+  const ObjectModel* cached_object_ = nullptr;  // the object self-overlap's key…
+  std::vector<float> cached_weights_;           // …the weights it was computed with…
+  std::vector<IsotropicGaussian> cached_local_;  // …and the model's Gaussians
+  double cached_self_overlap_ = 0;
+};
+
+/// E_s, Eq. (6)–(7): every model Gaussian (regardless of visibility) against the data Gaussians
+/// of its kind (hand model–hand data, object model–object data) with a matching label. A hand
+/// data Gaussian without a classified part (kDataLabelHand) matches every hand part.
+class HOTRACK_EXPORT SemanticTerm final : public EnergyTerm {
+ public:
+  explicit SemanticTerm(const EnergyOptions& options = {});
+  const char* name() const override { return "semantic"; }
+  double accumulate(const internal::PosedScene& scene, double weight,
+                    internal::SceneGradient* gradient) override;
+
+ private:
+  EnergyOptions options_;
+  std::vector<double> row_value_, row_grad_;
+};
+
+/// E_p, Eq. (8): Σ over the 20 joint angles of the squared distance outside [lower, upper].
+class HOTRACK_EXPORT JointLimitTerm final : public EnergyTerm {
+ public:
+  const char* name() const override { return "joint_limits"; }
+  double accumulate(const internal::PosedScene& scene, double weight,
+                    internal::SceneGradient* gradient) override;
+};
+
+/// E_t, Eq. (9): |r|², r = (X − X_{t−1}) − (X_{t−1} − X_{t−2}) over all 32 parameters; the
+/// rotations' differences are the axis-angle vectors log(R R_{t−1}ᵀ) and log(R_{t−1} R_{t−2}ᵀ).
+class HOTRACK_EXPORT TemporalTerm final : public EnergyTerm {
+ public:
+  const char* name() const override { return "temporal"; }
+  double accumulate(const internal::PosedScene& scene, double weight,
+                    internal::SceneGradient* gradient) override;
+};
+
+/// E_c, Eq. (10): Σ_T (|μ_k − μ_l|² − t_d²)².
+class HOTRACK_EXPORT ContactTerm final : public EnergyTerm {
+ public:
+  const char* name() const override { return "contact"; }
+  double accumulate(const internal::PosedScene& scene, double weight,
+                    internal::SceneGradient* gradient) override;
+};
+
+/// E_o, Eq. (11): Σ_i (1 − f̂_i) Σ_{j ∈ H_i} (x_j − x_j^{t−1})² over the hand Gaussians, H_i the
+/// joint angles that move Gaussian i (HandGaussianInfo::dof_mask; global DOFs excluded).
+class HOTRACK_EXPORT OcclusionTerm final : public EnergyTerm {
+ public:
+  const char* name() const override { return "occlusion"; }
+  double accumulate(const internal::PosedScene& scene, double weight,
+                    internal::SceneGradient* gradient) override;
+};
+
+/// The weights of Eq. (3)–(4) and §6, the paper's values as defaults. Each must be finite and
+/// >= 0; 0 leaves a term out.
+struct HOTRACK_EXPORT EnergyWeights {
+  double limits = 0.1;       ///< w_p (rad⁻²-scaled), default 0.1
+  double temporal = 0.1;     ///< w_t, default 0.1
+  double semantic = 3e-7;    ///< w_s, default 3·10⁻⁷
+  double contact = 5e-7;     ///< w_c, default 5·10⁻⁷
+  double occlusion = 1.0;    ///< w_o, default 1.0
+  /// ok, or an error naming the field ("weights.semantic = -1: must be finite and >= 0").
+  Status validate() const;
+};
+
+/// Which combination of terms.
+enum class EnergyKind {
+  kAlign,  ///< E_align, Eq. (3): proposal 0
+  kLabel,  ///< E_label, Eq. (4): proposal 1
+  kVal,    ///< E_val, §6: the selection between proposals
+};
+
+/// A weighted sum of terms; the kinematics are evaluated once per call for all of them.
+class HOTRACK_EXPORT CombinedEnergy final : public EnergyTerm {
+ public:
+  /// E_align, E_label or E_val with the given weights; terms with weight 0 are left out.
+  /// Error when the weights or options are invalid.
+  static Expected<std::unique_ptr<CombinedEnergy>> create(EnergyKind kind,
+                                                          const EnergyWeights& weights = {},
+                                                          const EnergyOptions& options = {});
+  const char* name() const override;
+  double accumulate(const internal::PosedScene& scene, double weight,
+                    internal::SceneGradient* gradient) override;
+
+  int termCount() const { return static_cast<int>(terms_.size()); }
+  const EnergyTerm& term(int i) const { return *terms_[std::size_t(i)]; }
+  double termWeight(int i) const { return weights_[std::size_t(i)]; }
+  /// Each term's unweighted value at the last evaluate (termCount() values).
+  const std::vector<double>& lastTermValues() const { return last_values_; }
+
+ private:
+  explicit CombinedEnergy(EnergyKind kind);
+  EnergyKind kind_;
+  std::vector<std::unique_ptr<EnergyTerm>> terms_;
+  std::vector<double> weights_;
+  std::vector<double> last_values_;
+};
+
+}  // namespace HOTRACK_ABI_NAMESPACE
+}  // namespace hotrack

@@ -1,0 +1,62 @@
+// E_align, E_label and E_val (Eq. 3, Eq. 4, §6) as weighted sums of the terms.
+#include <memory>
+
+#include "energy/posed_scene.h"
+#include "hotrack/energy.h"
+
+namespace hotrack {
+inline namespace HOTRACK_ABI_NAMESPACE {
+
+CombinedEnergy::CombinedEnergy(EnergyKind kind) : kind_(kind) {}
+
+Expected<std::unique_ptr<CombinedEnergy>> CombinedEnergy::create(EnergyKind kind,
+                                                                  const EnergyWeights& weights,
+                                                                  const EnergyOptions& options) {
+  HOTRACK_RETURN_IF_ERROR(weights.validate());
+  HOTRACK_RETURN_IF_ERROR(options.validate());
+  if (kind != EnergyKind::kAlign && kind != EnergyKind::kLabel && kind != EnergyKind::kVal) {
+    return invalidArgument("CombinedEnergy::create: unknown energy kind");
+  }
+  std::unique_ptr<CombinedEnergy> e(new CombinedEnergy(kind));
+  auto add = [&](std::unique_ptr<EnergyTerm> term, double w) {
+    if (w == 0.0) return;
+    e->terms_.push_back(std::move(term));
+    e->weights_.push_back(w);
+  };
+  add(std::make_unique<AlignmentTerm>(options), 1.0);
+  if (kind == EnergyKind::kLabel) add(std::make_unique<SemanticTerm>(options), weights.semantic);
+  add(std::make_unique<JointLimitTerm>(), weights.limits);
+  if (kind == EnergyKind::kAlign) {
+    add(std::make_unique<TemporalTerm>(), weights.temporal);
+    add(std::make_unique<ContactTerm>(), weights.contact);
+    add(std::make_unique<OcclusionTerm>(), weights.occlusion);
+  }
+  e->last_values_.assign(e->terms_.size(), 0.0);
+  return e;
+}
+
+const char* CombinedEnergy::name() const {
+  switch (kind_) {
+    case EnergyKind::kAlign:
+      return "align";
+    case EnergyKind::kLabel:
+      return "label";
+    case EnergyKind::kVal:
+      return "val";
+  }
+  return "unknown";
+}
+
+double CombinedEnergy::accumulate(const internal::PosedScene& scene, double weight,
+                                  internal::SceneGradient* gradient) {
+  double total = 0;
+  for (std::size_t k = 0; k < terms_.size(); ++k) {
+    const double e = terms_[k]->accumulate(scene, weight * weights_[k], gradient);
+    last_values_[k] = e;
+    total += weights_[k] * e;
+  }
+  return total;
+}
+
+}  // namespace HOTRACK_ABI_NAMESPACE
+}  // namespace hotrack

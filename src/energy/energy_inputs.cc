@@ -1,0 +1,198 @@
+// ScenePose, EnergyInputs and the options of the energy terms: construction and validation.
+#include <cmath>
+#include <vector>
+
+#include "energy/energy_common.h"
+#include "energy/pair_kernels.h"
+#include "energy/posed_scene.h"
+#include "hotrack/energy.h"
+
+namespace hotrack {
+inline namespace HOTRACK_ABI_NAMESPACE {
+
+using internal::energyValueMessage;
+
+Status ScenePose::applyIncrement(const double* delta) {
+  if (delta == nullptr) return invalidArgument("ScenePose::applyIncrement: delta is null");
+  for (int i = 0; i < kSceneNumParams; ++i) {
+    if (!std::isfinite(delta[i])) {
+      return invalidArgument(energyValueMessage("delta[" + std::to_string(i) + "]", delta[i],
+                                                "must be finite"));
+    }
+  }
+  HOTRACK_RETURN_IF_ERROR(hand.applyIncrement(delta));
+  return hotrack::applyIncrement(&object, delta + kSceneObjectOffset);
+}
+
+std::array<double, kSceneNumParams> ScenePose::toVector() const {
+  std::array<double, kSceneNumParams> v{};
+  const auto h = hand.toVector();
+  for (int i = 0; i < kHandNumDofs; ++i) v[std::size_t(i)] = h[std::size_t(i)];
+  const Eigen::Vector3d r = object.axisAngle();
+  for (int k = 0; k < 3; ++k) {
+    v[std::size_t(kSceneObjectOffset + k)] = object.translation[k];
+    v[std::size_t(kSceneObjectOffset + 3 + k)] = r[k];
+  }
+  return v;
+}
+
+bool ScenePose::finite() const {
+  if (!hand.translation.allFinite() || !hand.rotation.allFinite()) return false;
+  for (double a : hand.angles)
+    if (!std::isfinite(a)) return false;
+  return object.translation.allFinite() && object.rotation.allFinite();
+}
+
+namespace {
+
+Status checkFactors(const float* values, int count, const char* name) {
+  if (values == nullptr) return Status();
+  for (int i = 0; i < count; ++i) {
+    if (!(values[i] >= 0.0f && values[i] <= 1.0f)) {
+      return invalidArgument(energyValueMessage(std::string("energy inputs: ") + name + "[" +
+                                                    std::to_string(i) + "]",
+                                                values[i], "must be in [0, 1]"));
+    }
+  }
+  return Status();
+}
+
+Status checkMixture(const DataMixture* m, const char* name) {
+  if (m == nullptr) return Status();
+  if (m->paddedSize() < m->size() || m->paddedSize() % DataMixture::kPadding != 0) {
+    return invalidArgument(std::string("energy inputs: ") + name +
+                           " is not padded (call DataMixture::finish after the last push)");
+  }
+  return Status();
+}
+
+}  // namespace
+
+Status EnergyInputs::validate() const {
+  if (hand_model == nullptr) return invalidArgument("energy inputs: hand_model is null");
+  HOTRACK_RETURN_IF_ERROR(checkMixture(hand_data, "hand_data"));
+  HOTRACK_RETURN_IF_ERROR(checkMixture(object_data, "object_data"));
+  const int object_count =
+      (object_model == nullptr || object_model->empty()) ? 0 : object_model->gaussianCount();
+  HOTRACK_RETURN_IF_ERROR(checkFactors(hand_visibility, kHandNumGaussians, "hand_visibility"));
+  HOTRACK_RETURN_IF_ERROR(checkFactors(object_visibility, object_count, "object_visibility"));
+  HOTRACK_RETURN_IF_ERROR(
+      checkFactors(occlusion_weights, kHandNumGaussians, "occlusion_weights"));
+  if (!previous.finite()) return invalidArgument("energy inputs: previous pose is not finite");
+  if (!before_previous.finite()) {
+    return invalidArgument("energy inputs: before_previous pose is not finite");
+  }
+  if (touch_count < 0 || (touch_count > 0 && touches == nullptr)) {
+    return invalidArgument("energy inputs: touch_count = " + std::to_string(touch_count) +
+                           " with " + (touches ? "a" : "no") + " touch list");
+  }
+  for (int i = 0; i < touch_count; ++i) {
+    const TouchConstraint& t = touches[i];
+    const std::string name = "energy inputs: touches[" + std::to_string(i) + "]";
+    if (t.hand_gaussian < 0 || t.hand_gaussian >= kHandNumGaussians) {
+      return invalidArgument(name + ".hand_gaussian = " + std::to_string(t.hand_gaussian) +
+                             ": must be in [0, 30)");
+    }
+    if (t.object_gaussian < 0 || t.object_gaussian >= object_count) {
+      return invalidArgument(name + ".object_gaussian = " + std::to_string(t.object_gaussian) +
+                             ": must be in [0, " + std::to_string(object_count) + ")");
+    }
+    if (!std::isfinite(t.target_mm) || t.target_mm < 0) {
+      return invalidArgument(
+          energyValueMessage(name + ".target_mm", t.target_mm, "must be finite and >= 0"));
+    }
+  }
+  if (!std::isfinite(data_self_overlap)) {
+    return invalidArgument("energy inputs: data_self_overlap is not finite");
+  }
+  return Status();
+}
+
+double dataSelfOverlap(const DataMixture* hand_data, const DataMixture* object_data) {
+  // Reused per thread: the tracker calls this once per frame and must not allocate then.
+  thread_local std::vector<double> row_values;
+  double total = 0;
+  for (const DataMixture* m : {hand_data, object_data}) {
+    const internal::GaussianArrays a = internal::dataArrays(m);
+    if (a.count == 0) continue;
+    row_values.resize(std::size_t(a.count));
+    internal::overlapRows(a, a, row_values.data(), nullptr);
+    for (int i = 0; i < a.count; ++i) total += double(a.weight[i]) * row_values[std::size_t(i)];
+  }
+  return total;
+}
+
+Status EnergyOptions::validate() const {
+  if (!(std::isfinite(semantic_cutoff_mm) && semantic_cutoff_mm > 0)) {
+    return invalidArgument(
+        energyValueMessage("energy.semantic_cutoff_mm", semantic_cutoff_mm, "must be > 0"));
+  }
+  if (precision != EnergyPrecision::kFast && precision != EnergyPrecision::kReference) {
+    return invalidArgument("energy.precision: unknown value");
+  }
+  return Status();
+}
+
+Status EnergyWeights::validate() const {
+  const std::pair<const char*, double> fields[] = {{"weights.limits", limits},
+                                                   {"weights.temporal", temporal},
+                                                   {"weights.semantic", semantic},
+                                                   {"weights.contact", contact},
+                                                   {"weights.occlusion", occlusion}};
+  for (const auto& [name, value] : fields) {
+    if (!(std::isfinite(value) && value >= 0)) {
+      return invalidArgument(energyValueMessage(name, value, "must be finite and >= 0"));
+    }
+  }
+  return Status();
+}
+
+Status TouchOptions::validate() const {
+  if (!(release_factor > 1.0 && release_factor <= 10.0)) {
+    return invalidArgument(
+        energyValueMessage("touch.release_factor", release_factor, "must be in (1, 10]"));
+  }
+  return Status();
+}
+
+Status TouchSet::update(const HandModel& hand_model, const HandKinematics& hand,
+                        const IsotropicGaussian* object_gaussians, int object_count,
+                        const TouchOptions& options) {
+  HOTRACK_RETURN_IF_ERROR(options.validate());
+  if (object_count < 0 || (object_count > 0 && object_gaussians == nullptr)) {
+    return invalidArgument("TouchSet::update: object_count = " + std::to_string(object_count) +
+                           " with " + (object_gaussians ? "a" : "no") + " Gaussian list");
+  }
+  if (object_count == 0) {
+    constraints_.clear();
+    return Status();
+  }
+  auto distance = [&](int k, int l) {
+    return (hand.gaussians[std::size_t(k)].mean - object_gaussians[l].mean).norm();
+  };
+  // Keep a contact until it is released past δ_R = release_factor · t_d.
+  std::size_t kept = 0;
+  for (const TouchConstraint& c : constraints_) {
+    if (c.object_gaussian < object_count &&
+        distance(c.hand_gaussian, c.object_gaussian) <= options.release_factor * c.target_mm) {
+      constraints_[kept++] = c;
+    }
+  }
+  constraints_.resize(kept);
+  for (int f = 0; f < kHandNumFingers; ++f) {
+    const int k = hand_model.fingertipGaussian(static_cast<HandFinger>(f));
+    const double sigma_k = hand.gaussians[std::size_t(k)].sigma;
+    for (int l = 0; l < object_count; ++l) {
+      const double t_d = sigma_k + object_gaussians[l].sigma;
+      if (distance(k, l) >= t_d) continue;
+      bool known = false;
+      for (std::size_t i = 0; i < kept && !known; ++i)
+        known = constraints_[i].hand_gaussian == k && constraints_[i].object_gaussian == l;
+      if (!known) constraints_.push_back({k, l, t_d});
+    }
+  }
+  return Status();
+}
+
+}  // namespace HOTRACK_ABI_NAMESPACE
+}  // namespace hotrack

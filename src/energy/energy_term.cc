@@ -1,0 +1,165 @@
+// The EnergyTerm base (pose the scene once, accumulate, chain) and the two pair-loop terms,
+// E_a (Eq. 5) and E_s (Eq. 6–7).
+#include <algorithm>
+#include <memory>
+
+#include "energy/pair_kernels.h"
+#include "energy/posed_scene.h"
+#include "energy/reference_kernels.h"
+#include "hotrack/energy.h"
+
+namespace hotrack {
+inline namespace HOTRACK_ABI_NAMESPACE {
+
+using internal::GaussianArrays;
+using internal::PosedScene;
+using internal::SceneGradient;
+
+EnergyTerm::EnergyTerm()
+    : scene_(std::make_unique<PosedScene>()), gradient_(std::make_unique<SceneGradient>()) {}
+
+EnergyTerm::~EnergyTerm() = default;
+
+Status EnergyTerm::evaluate(const EnergyInputs& inputs, const ScenePose& pose, double* value,
+                            double* gradient) {
+  if (value == nullptr) return invalidArgument(std::string(name()) + ": value is null");
+  HOTRACK_RETURN_IF_ERROR(scene_->prepare(inputs, pose, gradient != nullptr));
+  SceneGradient* g = nullptr;
+  if (gradient != nullptr) {
+    gradient_->reset(scene_->objectCount());
+    g = gradient_.get();
+  }
+  const double e = accumulate(*scene_, 1.0, g);
+  if (g != nullptr) g->chain(*scene_, gradient);
+  *value = e;
+  return Status();
+}
+
+namespace {
+
+void overlap(EnergyPrecision precision, const GaussianArrays& rows, const GaussianArrays& cols,
+             double* value, double* grad) {
+  if (precision == EnergyPrecision::kReference) {
+    internal::overlapRowsReference(rows, cols, value, grad);
+  } else {
+    internal::overlapRows(rows, cols, value, grad);
+  }
+}
+
+// Adds scale · row_grad[i] to the mean gradient of each row.
+template <typename MeanOf>
+void addRowGradients(const GaussianArrays& rows, const double* row_grad, const double* factor,
+                     double scale, MeanOf mean_of) {
+  for (int i = 0; i < rows.count; ++i) {
+    const double s = scale * (factor ? factor[i] : 1.0);
+    double* m = mean_of(i);
+    m[0] += s * row_grad[3 * i];
+    m[1] += s * row_grad[3 * i + 1];
+    m[2] += s * row_grad[3 * i + 2];
+  }
+}
+
+}  // namespace
+
+AlignmentTerm::AlignmentTerm(const EnergyOptions& options) : options_(options) {}
+
+double AlignmentTerm::accumulate(const PosedScene& scene, double weight,
+                                 SceneGradient* gradient) {
+  double total = scene.inputs().data_self_overlap;
+  for (int kind = 0; kind < 2; ++kind) {
+    const bool hand = kind == 0;
+    const GaussianArrays model = hand ? scene.handArrays().arrays() : scene.objectArrays().arrays();
+    const GaussianArrays data = hand ? scene.handData() : scene.objectData();
+    if (model.count == 0) continue;
+    row_value_.resize(std::size_t(model.count));
+    row_grad_.resize(std::size_t(3 * model.count));
+    double* grad = gradient ? row_grad_.data() : nullptr;
+    auto mean_of = [&](int i) {
+      return hand ? gradient->handMean(i) : gradient->objectMean(i);
+    };
+    if (!hand) {
+      // Rigid: the object's model–model part has no gradient and changes only with f_i.
+      total += objectSelfOverlap(scene);
+    } else {
+      // Model–model: Σ_ij w_i w_j O_ij; each pair counts twice in ∂/∂μ_k, hence 2 w_k.
+      overlap(options_.precision, model, model, row_value_.data(), grad);
+    }
+    for (int i = 0; hand && i < model.count; ++i) {
+      total += double(model.weight[i]) * row_value_[std::size_t(i)];
+      if (grad) {
+        double* m = mean_of(i);
+        const double s = 2.0 * weight * model.weight[i];
+        for (int c = 0; c < 3; ++c) m[c] += s * row_grad_[std::size_t(3 * i + c)];
+      }
+    }
+    if (data.count == 0) continue;
+    // Data–model: −2 Σ_ij w_i O_ij (data weights 1).
+    overlap(options_.precision, model, data, row_value_.data(), grad);
+    for (int i = 0; i < model.count; ++i) {
+      total -= 2.0 * double(model.weight[i]) * row_value_[std::size_t(i)];
+      if (grad) {
+        double* m = mean_of(i);
+        const double s = -2.0 * weight * model.weight[i];
+        for (int c = 0; c < 3; ++c) m[c] += s * row_grad_[std::size_t(3 * i + c)];
+      }
+    }
+  }
+  return total;
+}
+
+double AlignmentTerm::objectSelfOverlap(const PosedScene& scene) {
+  const GaussianArrays model = scene.objectArrays().arrays();
+  const ObjectModel* object = scene.inputs().object_model;
+  // Keyed on the model's own Gaussians too: a model replaced at the same address must not
+  // reuse a stale value.
+  const std::vector<IsotropicGaussian>& local = object->localGaussians();
+  bool same = object == cached_object_ && cached_weights_.size() == std::size_t(model.count) &&
+              cached_local_.size() == local.size() &&
+              std::equal(cached_weights_.begin(), cached_weights_.end(), model.weight);
+  for (std::size_t i = 0; same && i < local.size(); ++i)
+    same = local[i].mean == cached_local_[i].mean && local[i].sigma == cached_local_[i].sigma;
+  if (same) return cached_self_overlap_;
+  // The cache's vectors keep their capacity; they grow only with a larger object model.
+  row_value_.resize(std::size_t(model.count));
+  overlap(options_.precision, model, model, row_value_.data(), nullptr);
+  double total = 0;
+  for (int i = 0; i < model.count; ++i) total += double(model.weight[i]) * row_value_[std::size_t(i)];
+  cached_object_ = object;
+  cached_weights_.assign(model.weight, model.weight + model.count);
+  cached_local_.assign(local.begin(), local.end());
+  cached_self_overlap_ = total;
+  return total;
+}
+
+SemanticTerm::SemanticTerm(const EnergyOptions& options) : options_(options) {}
+
+double SemanticTerm::accumulate(const PosedScene& scene, double weight,
+                                SceneGradient* gradient) {
+  double total = 0;
+  for (int kind = 0; kind < 2; ++kind) {
+    const bool hand = kind == 0;
+    const GaussianArrays model = hand ? scene.handArrays().arrays() : scene.objectArrays().arrays();
+    const GaussianArrays data = hand ? scene.handData() : scene.objectData();
+    if (model.count == 0 || data.count == 0) continue;
+    row_value_.resize(std::size_t(model.count));
+    row_grad_.resize(std::size_t(3 * model.count));
+    double* grad = gradient ? row_grad_.data() : nullptr;
+    if (options_.precision == EnergyPrecision::kReference) {
+      internal::semanticRowsReference(model, model.label, data, options_.semantic_cutoff_mm,
+                                      row_value_.data(), grad);
+    } else {
+      internal::semanticRows(model, model.label, data, float(options_.semantic_cutoff_mm),
+                             row_value_.data(), grad);
+    }
+    for (int i = 0; i < model.count; ++i) total += row_value_[std::size_t(i)];
+    if (grad) {
+      addRowGradients(model, grad, nullptr, weight, [&](int i) {
+        return hand ? gradient->handMean(i) : gradient->objectMean(i);
+      });
+    }
+  }
+  return total;
+}
+
+}  // namespace HOTRACK_ABI_NAMESPACE
+}  // namespace hotrack

@@ -1,0 +1,77 @@
+#include "energy/reference_kernels.h"
+
+#include <cmath>
+
+#include "hotrack/data_mixture.h"
+#include "hotrack/scene.h"
+
+namespace hotrack::internal {
+
+double gaussianOverlap(double dist2, double sigma2_i, double sigma2_j) {
+  constexpr double kTwoPi = 6.283185307179586;
+  const double s = sigma2_i + sigma2_j;
+  const double q = kTwoPi * sigma2_i * sigma2_j / s;
+  return q * std::sqrt(q) * std::exp(-dist2 / (2.0 * s));
+}
+
+bool semanticLabelsMatch(std::uint8_t model_label, std::uint8_t data_label) {
+  if (model_label == data_label) return true;
+  const bool hand_part = model_label >= static_cast<std::uint8_t>(PartLabel::kPalm) &&
+                         model_label <= static_cast<std::uint8_t>(PartLabel::kLittle);
+  return hand_part && data_label == kDataLabelHand;
+}
+
+void overlapRowsReference(const GaussianArrays& rows, const GaussianArrays& cols, double* value,
+                          double* grad) {
+  for (int i = 0; i < rows.count; ++i) {
+    double v = 0, gx = 0, gy = 0, gz = 0;
+    for (int j = 0; j < cols.padded; ++j) {
+      const double dx = double(cols.x[j]) - rows.x[i];
+      const double dy = double(cols.y[j]) - rows.y[i];
+      const double dz = double(cols.z[j]) - rows.z[i];
+      const double s = double(rows.sigma2[i]) + cols.sigma2[j];
+      const double o =
+          cols.weight[j] * gaussianOverlap(dx * dx + dy * dy + dz * dz, rows.sigma2[i], cols.sigma2[j]);
+      v += o;
+      gx += o * dx / s;
+      gy += o * dy / s;
+      gz += o * dz / s;
+    }
+    value[i] = v;
+    if (grad != nullptr) {
+      grad[3 * i] = gx;
+      grad[3 * i + 1] = gy;
+      grad[3 * i + 2] = gz;
+    }
+  }
+}
+
+void semanticRowsReference(const GaussianArrays& rows, const std::uint8_t* row_labels,
+                           const GaussianArrays& cols, double r_max, double* value, double* grad) {
+  for (int i = 0; i < rows.count; ++i) {
+    double v = 0, gx = 0, gy = 0, gz = 0;
+    for (int j = 0; j < cols.padded; ++j) {
+      if (!semanticLabelsMatch(row_labels[i], cols.label[j])) continue;
+      const double dx = double(rows.x[i]) - cols.x[j];
+      const double dy = double(rows.y[i]) - cols.y[j];
+      const double dz = double(rows.z[i]) - cols.z[j];
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      const double d = std::sqrt(d2);
+      if (d > r_max) continue;
+      const double p = cols.probability[j];
+      v += (1.0 - d / r_max) * p * d2;
+      const double f = p * (2.0 - 3.0 * d / r_max);
+      gx += f * dx;
+      gy += f * dy;
+      gz += f * dz;
+    }
+    value[i] = v;
+    if (grad != nullptr) {
+      grad[3 * i] = gx;
+      grad[3 * i + 1] = gy;
+      grad[3 * i + 2] = gz;
+    }
+  }
+}
+
+}  // namespace hotrack::internal
