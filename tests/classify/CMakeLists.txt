@@ -1,0 +1,1 @@
+hotrack_add_module_tests(classify LINK hotrack_internal)
