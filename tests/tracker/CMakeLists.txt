@@ -1,0 +1,1 @@
+hotrack_add_module_tests(tracker LINK hotrack_internal)
