@@ -12,6 +12,7 @@ packages=(
   libbenchmark-dev
   libcli11-dev
   libhwy-dev
+  nlohmann-json3-dev  # summary.json and eval --json
 )
 
 missing=()

@@ -8,4 +8,7 @@ if(TARGET hotrack_cli)
     target_compile_definitions(cli_${_name} PRIVATE HOTRACK_CLI_PATH="$<TARGET_FILE:hotrack_cli>")
     add_dependencies(cli_${_name} hotrack_cli)
   endforeach()
+  # eval_test reads the JSON report.
+  find_package(nlohmann_json 3 REQUIRED)
+  target_link_libraries(cli_eval_test PRIVATE nlohmann_json::nlohmann_json)
 endif()
