@@ -7,6 +7,8 @@
 // process() does both when there is no classifier.
 #pragma once
 
+#include <vector>
+
 #include "hotrack/camera.h"
 #include "hotrack/data_mixture.h"
 #include "hotrack/export.h"
@@ -37,7 +39,9 @@ class HOTRACK_EXPORT InputPipeline {
                  const InputOptions& options);
 
   /// Builds the hand and object mixtures from the last segment(). `histograms` (optional) are
-  /// the classifier's per-pixel part histograms of the hand depth, of the frame's size.
+  /// the classifier's per-pixel part histograms of the hand depth, of the frame's size; hand
+  /// pixels whose most likely class is background or arm are then left out of the hand mixture
+  /// (§3: the first forest layer separates the hand from the arm and the background).
   /// Returns a kNotFound status ("no depth reading in [150, 1000] mm: the data mixtures are
   /// empty") when neither mixture has a Gaussian — the hand is out of view or the sensor gave
   /// nothing; the tracker should keep its last pose and not optimise this frame. Any other
@@ -54,6 +58,7 @@ class HOTRACK_EXPORT InputPipeline {
 
  private:
   SegmentedFrame segmented_;
+  std::vector<float> filtered_hand_depth_;  // hand depth without background and arm pixels
   DataMixture hand_;
   DataMixture object_;
   CameraIntrinsics camera_;

@@ -15,5 +15,7 @@ using Command = std::function<int()>;
 Command addInfoCommand(CLI::App& app);
 Command addSynthCommand(CLI::App& app);
 Command addModelCommand(CLI::App& app);
+Command addEvalCommand(CLI::App& app);
+Command addTrackCommand(CLI::App& app);
 
 }  // namespace hotrack_cli

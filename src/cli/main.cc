@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   add(hotrack_cli::addInfoCommand(app));
   add(hotrack_cli::addSynthCommand(app));
   add(hotrack_cli::addModelCommand(app));
+  add(hotrack_cli::addTrackCommand(app));
+  add(hotrack_cli::addEvalCommand(app));
 
   try {
     app.parse(argc, argv);

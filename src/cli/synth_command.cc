@@ -10,6 +10,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/progress.h"
 #include "hotrack/synth.h"
 
 namespace hotrack_cli {
@@ -29,46 +30,6 @@ int fail(const hotrack::Status& status) {
   return 1;
 }
 
-// Progress on stderr: a bar redrawn in place when stderr is a terminal, else a plain line every
-// 10 % (so that logs stay readable).
-class Progress {
- public:
-  explicit Progress(std::int64_t total)
-      : total_(total > 0 ? total : 1), terminal_(::isatty(::fileno(stderr)) != 0) {}
-
-  void update(const std::string& stage, std::int64_t done_in_stage, std::int64_t stage_total) {
-    const std::int64_t done = offset_ + done_in_stage;
-    const int percent = static_cast<int>(100 * done / total_);
-    if (terminal_) {
-      if (percent == last_percent_ && done_in_stage != stage_total && stage == last_stage_) return;
-      constexpr int kWidth = 30;
-      const int filled = static_cast<int>(kWidth * done / total_);
-      std::string bar(filled, '#');
-      bar.resize(kWidth, '-');
-      std::fprintf(stderr, "\r[%s] %3d%%  %s %lld/%lld   ", bar.c_str(), percent, stage.c_str(),
-                   static_cast<long long>(done_in_stage), static_cast<long long>(stage_total));
-      std::fflush(stderr);
-    } else if (percent / 10 != last_percent_ / 10 || done == total_) {
-      std::fprintf(stderr, "hotrack synth: %3d%% (%s %lld/%lld)\n", percent, stage.c_str(),
-                   static_cast<long long>(done_in_stage), static_cast<long long>(stage_total));
-    }
-    last_percent_ = percent;
-    last_stage_ = stage;
-  }
-  /// The current stage is complete: the next one's frames come after it.
-  void finishStage(std::int64_t stage_total) { offset_ += stage_total; }
-  void finish() {
-    if (terminal_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  std::int64_t total_;
-  bool terminal_;
-  std::int64_t offset_ = 0;
-  int last_percent_ = -1;
-  std::string last_stage_;
-};
-
 int runBenchmark(const SynthOptions& o) {
   hotrack::BenchmarkOptions options;
   options.frames = o.frames;
@@ -86,7 +47,7 @@ int runBenchmark(const SynthOptions& o) {
     counts.push_back(script->sequenceInfo(options).frames);
     total += counts.back();
   }
-  Progress progress(total);
+  Progress progress("hotrack synth", total);
   options.progress = [&progress](const hotrack::SynthProgress& p) {
     progress.update(p.stage, p.done, p.total);
     return true;
@@ -116,7 +77,7 @@ int runTraining(const SynthOptions& o) {
   options.seed = o.seed;
   hotrack::Status valid = options.validate();
   if (!valid.ok()) return fail(valid);
-  Progress progress(options.count);
+  Progress progress("hotrack synth", options.count);
   options.progress = [&progress](const hotrack::SynthProgress& p) {
     progress.update(p.stage, p.done, p.total);
     return true;

@@ -37,8 +37,30 @@ Status InputPipeline::buildMixtures(const PartHistogramView* histograms) {
     return Status(StatusCode::kFailedPrecondition,
                   "buildMixtures needs a successful segment() of the frame first");
   const int w = segmented_.width(), h = segmented_.height();
-  const DepthMmView hand_depth{segmented_.handDepthMm(), w, h};
+  DepthMmView hand_depth{segmented_.handDepthMm(), w, h};
   const DepthMmView object_depth{segmented_.objectDepthMm(), w, h};
+  if (histograms != nullptr) {
+    if (histograms->data == nullptr || histograms->width != w || histograms->height != h)
+      return invalidArgument("part histograms are " + std::to_string(histograms->width) + "x" +
+                             std::to_string(histograms->height) + ", expected " +
+                             std::to_string(w) + "x" + std::to_string(h));
+    // §3, first layer: pixels the classifier calls background or arm are not the hand.
+    filtered_hand_depth_.assign(segmented_.handDepthMm(), segmented_.handDepthMm() + w * h);
+    const PixelRect& roi = segmented_.roi();
+    for (int y = roi.y; y < roi.y + roi.height; ++y) {
+      for (int x = roi.x; x < roi.x + roi.width; ++x) {
+        const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
+        if (filtered_hand_depth_[i] <= 0.0f) continue;
+        const float* bins = histograms->data + i * kNumPartLabels;
+        int best = 0;
+        for (int k = 1; k < kNumPartLabels; ++k)
+          if (bins[k] > bins[best]) best = k;
+        if (best == int(PartLabel::kBackground) || best == int(PartLabel::kArm))
+          filtered_hand_depth_[i] = 0.0f;
+      }
+    }
+    hand_depth.data = filtered_hand_depth_.data();
+  }
   HOTRACK_RETURN_IF_ERROR(buildDataMixture(hand_depth, segmented_.roi(), camera_, options_.quadtree,
                                            histograms, kDataLabelHand, &hand_)
                               .withContext("hand mixture"));

@@ -1,0 +1,187 @@
+// hotrack/tracker.h — the library's front door: track a hand and the object it holds, one RGB-D
+// frame at a time (Sridhar et al., ECCV 2016).
+//
+//   auto tracker = hotrack::Tracker::create(options);   // or an error naming the bad option
+//   hotrack::TrackResult result;                          // reuse it: track() then allocates
+//   for (each frame) {                                    // nothing in the steady state
+//     hotrack::Status s = (*tracker)->track(frame, &result);
+//     if (!s.ok()) { report s.message(); continue; }      // bad input; the tracker stays usable
+//     if (result.status == hotrack::TrackStatus::kTracked) use result.keypoints, result.object;
+//   }
+//
+// Per frame (architecture.md): segment the object by colour, classify hand parts (optional
+// PartClassifier), build the data mixtures, compute visibility and contacts at the last pose,
+// then optimise two proposals from the last pose — E_align on the calling thread and E_label on
+// the tracker's worker thread — and keep the one E_val prefers (Eq. 2). On the first frame and
+// whenever tracking was lost, the tracker initialises itself from the frame alone.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include "hotrack/camera.h"
+#include "hotrack/energy.h"
+#include "hotrack/export.h"
+#include "hotrack/frame.h"
+#include "hotrack/hand_model.h"
+#include "hotrack/input_pipeline.h"
+#include "hotrack/object_model.h"
+#include "hotrack/optimizer.h"
+#include "hotrack/part_classifier.h"
+#include "hotrack/sequence.h"
+#include "hotrack/status.h"
+#include "hotrack/visibility.h"
+
+namespace hotrack {
+inline namespace HOTRACK_ABI_NAMESPACE {
+
+/// Which proposals run (§6). kBoth is the paper's method; the others are for ablations.
+enum class ProposalMode {
+  kBoth,       ///< E_align and E_label, selected by E_val (default)
+  kAlignOnly,  ///< proposal 0 only
+  kLabelOnly,  ///< proposal 1 only
+};
+
+/// How the tracker starts (first frame, after a loss) from the frame alone.
+struct HOTRACK_EXPORT InitOptions {
+  /// Hand orientations tried around the data's principal axis; 1 to 64, default 8.
+  int hypotheses = 8;
+  /// Optimiser iterations per hypothesis before the best is kept; 1 to 1000, default 30.
+  int iterations = 30;
+  /// Iterations of the best hypothesis afterwards; 0 to 1000, default 60.
+  int refine_iterations = 60;
+  /// Fewest hand data Gaussians for a frame to count as showing a hand; 1 to 10000, default 12.
+  int min_hand_gaussians = 12;
+  Status validate() const;
+};
+
+struct HOTRACK_EXPORT TrackerOptions {
+  /// The depth camera; required (validated: size and intrinsics > 0).
+  CameraIntrinsics camera;
+  /// The hand tracked, when no model is set with setHandModel: the default model of this side
+  /// and scale (scale in [0.3, 3], default 1).
+  HandSide hand_side = HandSide::kRight;
+  double hand_scale = 1.0;
+  InputOptions input;            ///< depth cut, object colours, quadtree (§3, §5)
+  VisibilityOptions visibility;  ///< the occlusion map of f_i and f̂_i (§5, §7)
+  EnergyWeights weights;         ///< w_p, w_t, w_s, w_c, w_o (§7)
+  EnergyOptions energy;          ///< r_max, precision
+  TouchOptions touch;            ///< δ_R of the contact set (§7)
+  OptimizerOptions optimizer;    ///< per proposal; default 10 gradient-descent iterations (§6)
+  InitOptions init;
+  ProposalMode proposals = ProposalMode::kBoth;
+  /// λ of Eq. (2): the label proposal wins when E_val(X1) < λ E_val(X0); >= 1 favours it;
+  /// [0.5, 2], default 1.003 (§6).
+  double label_preference = 1.003;
+  /// Run the two proposals on two threads (the calling one and a worker the tracker owns);
+  /// default true. False runs them one after the other on the calling thread.
+  bool two_threads = true;
+  /// Confidence below which a frame counts as poorly explained; [0, 1], default 0.35.
+  /// confidence = 1 − E_a / ∫M_d² (0: the model explains nothing of the data, 1: all of it).
+  double lost_confidence = 0.35;
+  /// Consecutive poorly explained frames after which tracking is lost and the next frame
+  /// re-initialises; 1 to 1000, default 5.
+  int lost_frames = 5;
+  /// The defaults for a recorded sequence: its camera, hand side and scale, and the object's
+  /// colour range when sequence.yaml gives one.
+  static TrackerOptions forSequence(const SequenceInfo& info);
+  /// ok, or the first error, naming the option ("tracker.label_preference = 0: must be in
+  /// [0.5, 2]", "optimizer.iterations = 0: …").
+  Status validate() const;
+};
+
+/// What happened to a frame.
+enum class TrackStatus {
+  kTracked,      ///< optimised from the last pose
+  kInitialised,  ///< the tracker (re)started on this frame from the frame alone
+  kNoHand,       ///< no hand in view (too few hand data Gaussians); the pose is the last one
+  kLost,         ///< tracked, but poorly explained for lost_frames frames: re-initialises next
+};
+
+/// "tracked", "initialised", "no_hand", "lost".
+HOTRACK_EXPORT const char* trackStatusName(TrackStatus status);
+
+/// Every term's unweighted energy for one proposal at its optimum (0 for a term not in use).
+struct ProposalEnergies {
+  double align = 0;  ///< E_align (Eq. 3), proposal 0's objective
+  double label = 0;  ///< E_label (Eq. 4), proposal 1's objective
+  double val = 0;    ///< E_val (§6), the selection
+  double alignment = 0, semantic = 0, joint_limits = 0, temporal = 0, contact = 0, occlusion = 0;
+  int evaluations = 0;  ///< energy evaluations the optimiser made
+};
+
+/// Milliseconds spent in each stage of track(), wall clock.
+struct StageTimes {
+  double segment = 0;     ///< depth cut and colour segmentation
+  double classify = 0;    ///< the part classifier (0 without one)
+  double mixture = 0;     ///< the quadtree data mixtures
+  double visibility = 0;  ///< occlusion map, contacts, the data's self-overlap
+  double optimise = 0;    ///< both proposals (in parallel) and the selection
+  double initialise = 0;  ///< automatic initialisation (0 on tracked frames)
+  double total = 0;       ///< the whole track() call
+};
+
+/// The outcome of one track() call. Reuse one object: its storage is fixed size.
+struct HOTRACK_EXPORT TrackResult {
+  TrackStatus status = TrackStatus::kNoHand;
+  std::int64_t frame_index = -1;  ///< RgbdFrameView::index of the frame
+  HandPose hand;                  ///< the 26 hand parameters
+  std::array<double, kHandNumDofs> hand_params{};  ///< hand.toVector()
+  std::array<Eigen::Vector3d, kHandNumKeypoints> keypoints{};  ///< camera frame, mm
+  std::array<Eigen::Vector3d, kHandNumFingers> fingertips{};   ///< thumb … little
+  bool has_object = false;
+  RigidPose object;  ///< cam_from_object
+  std::array<std::optional<Eigen::Vector3d>, 3> corners{};  ///< c0–c2 (sequence-format.md)
+  int chosen_proposal = 0;  ///< 0 = E_align, 1 = E_label
+  std::array<ProposalEnergies, 2> proposals{};
+  /// 1 − E_a / ∫M_d² at the chosen pose, clamped to [0, 1].
+  double confidence = 0;
+  int hand_data_gaussians = 0;
+  int object_data_gaussians = 0;
+  int touches = 0;  ///< size of the contact set T used
+  StageTimes ms;
+};
+
+/// The tracker. Not copyable; one per camera stream; track() from one thread at a time.
+class HOTRACK_EXPORT Tracker {
+ public:
+  /// Validates the options and builds the tracker (starting its worker thread when two_threads).
+  static Expected<std::unique_ptr<Tracker>> create(const TrackerOptions& options);
+  ~Tracker();
+  Tracker(const Tracker&) = delete;
+  Tracker& operator=(const Tracker&) = delete;
+
+  /// Tracks one frame. Errors (invalid argument; result.status kNoHand, the tracker's state
+  /// unchanged and usable): a null result, an invalid frame or one of another size than the
+  /// camera, a classifier error. A frame without a hand is not an error: result.status is
+  /// kNoHand.
+  Status track(const RgbdFrameView& frame, TrackResult* result);
+
+  /// Forgets the history: the next frame initialises.
+  void reset();
+  /// Replaces the hand model (side, scale, bones); resets the tracker.
+  void setHandModel(const HandModel& model);
+  /// Sets the object (an empty ObjectModel: hand only); resets the tracker.
+  void setObjectModel(const ObjectModel& model);
+  /// The part classifier for E_s (§3); null: none (hand data keep kDataLabelHand and E_s only
+  /// separates hand from object). The tracker keeps it alive.
+  void setPartClassifier(std::shared_ptr<PartClassifier> classifier);
+
+  const TrackerOptions& options() const;
+  const HandModel& handModel() const;
+  const ObjectModel& objectModel() const;
+  /// The last frame's inputs, for debugging and drawing: segmentation and data mixtures.
+  const InputPipeline& lastInput() const;
+  /// The last frame's occlusion map (at the previous pose).
+  const VisibilityMap& lastVisibility() const;
+
+ private:
+  struct Impl;
+  explicit Tracker(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace HOTRACK_ABI_NAMESPACE
+}  // namespace hotrack

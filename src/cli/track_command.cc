@@ -1,0 +1,338 @@
+// `hotrack track <sequence> --out DIR`: tracks a recorded sequence with the Tracker facade and
+// writes tracked.csv, overlay pictures (and optionally a video) and summary.json.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+#include <string>
+#include <vector>
+
+#include "cli/commands.h"
+#include "cli/progress.h"
+#include "hotrack/hotrack.h"
+#include "hotrack/tracked_table.h"
+#include "hotrack/tracker.h"
+#include "hotrack/tracking_overlay.h"
+
+namespace hotrack_cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TrackCliOptions {
+  std::string sequence;
+  std::string out;
+  std::string labels = "auto";
+  int overlay_every = 1;
+  std::string video;
+  int frames = 0;
+  std::string proposals = "both";
+  std::string optimizer = "gd";
+  int iterations = 10;
+  int threads = 2;
+  bool no_semantic = false;
+  bool no_occlusion = false;
+  bool no_contact = false;
+  bool no_temporal = false;
+  bool data_only = false;
+  bool quiet = false;
+};
+
+int fail(const hotrack::Status& status) {
+  std::cerr << "hotrack track: " << status.toString() << "\n";
+  return 1;
+}
+
+int fail(const std::string& message) {
+  std::cerr << "hotrack track: " << message << "\n";
+  return 1;
+}
+
+const char* const kEnergyNames[] = {"align",    "label",        "val",
+                                    "alignment", "semantic",     "joint_limits",
+                                    "temporal", "contact",      "occlusion"};
+const char* const kStageNames[] = {"segment",  "classify", "mixture", "visibility",
+                                   "optimise", "initialise", "total"};
+
+double energyValue(const hotrack::ProposalEnergies& e, int i) {
+  const double values[] = {e.align,        e.label,    e.val,     e.alignment, e.semantic,
+                           e.joint_limits, e.temporal, e.contact, e.occlusion};
+  return values[i];
+}
+
+double stageValue(const hotrack::StageTimes& t, int i) {
+  const double values[] = {t.segment, t.classify, t.mixture, t.visibility,
+                           t.optimise, t.initialise, t.total};
+  return values[i];
+}
+
+hotrack::TrackedTableLayout tableLayout() {
+  hotrack::TrackedTableLayout layout;
+  for (int k = 0; k < 2; ++k)
+    for (const char* name : kEnergyNames)
+      layout.energies.push_back("p" + std::to_string(k) + "_" + name);
+  for (const char* name : kStageNames) layout.stages.push_back(name);
+  return layout;
+}
+
+double percentile(std::vector<double> values, double q) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const double pos = q * double(values.size() - 1);
+  const std::size_t lo = std::size_t(pos);
+  const std::size_t hi = std::min(lo + 1, values.size() - 1);
+  return values[lo] + (pos - double(lo)) * (values[hi] - values[lo]);
+}
+
+std::string frameName(std::int64_t index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%06lld.png", static_cast<long long>(index));
+  return name;
+}
+
+// Applies the command line's choices to the tracker options; an error names the flag.
+hotrack::Status applyFlags(const TrackCliOptions& o, hotrack::TrackerOptions* options) {
+  if (o.proposals == "both") {
+    options->proposals = hotrack::ProposalMode::kBoth;
+  } else if (o.proposals == "align") {
+    options->proposals = hotrack::ProposalMode::kAlignOnly;
+  } else if (o.proposals == "label") {
+    options->proposals = hotrack::ProposalMode::kLabelOnly;
+  } else {
+    return hotrack::invalidArgument("--proposals " + o.proposals + ": must be both, align or label");
+  }
+  if (o.optimizer == "gd") {
+    options->optimizer.kind = hotrack::OptimizerKind::kGradientDescent;
+  } else if (o.optimizer == "lbfgs") {
+    options->optimizer.kind = hotrack::OptimizerKind::kLbfgs;
+  } else {
+    return hotrack::invalidArgument("--optimizer " + o.optimizer + ": must be gd or lbfgs");
+  }
+  options->optimizer.iterations = o.iterations;
+  if (o.threads != 1 && o.threads != 2)
+    return hotrack::invalidArgument("--threads " + std::to_string(o.threads) + ": must be 1 or 2");
+  options->two_threads = o.threads == 2;
+  if (o.no_semantic) options->weights.semantic = 0;
+  if (o.no_occlusion) options->weights.occlusion = 0;
+  if (o.no_contact) options->weights.contact = 0;
+  if (o.no_temporal) options->weights.temporal = 0;
+  if (o.data_only) {
+    options->weights = hotrack::EnergyWeights{0, 0, 0, 0, 0};
+    options->proposals = hotrack::ProposalMode::kAlignOnly;
+  }
+  return options->validate();
+}
+
+int run(const TrackCliOptions& o) {
+  auto source = hotrack::ImageSequenceSource::open(o.sequence);
+  if (!source) return fail(source.status());
+  const hotrack::SequenceInfo& info = (*source)->info();
+  hotrack::TrackerOptions options = hotrack::TrackerOptions::forSequence(info);
+  hotrack::Status status = applyFlags(o, &options);
+  if (!status.ok()) return fail(status);
+  auto tracker = hotrack::Tracker::create(options);
+  if (!tracker) return fail(tracker.status());
+  hotrack::ObjectModel object;
+  if (info.object.shape != hotrack::ObjectShape::kNone) {
+    auto model = hotrack::ObjectModel::fromShape(info.object);
+    if (!model) return fail(model.status().withContext("object model"));
+    object = std::move(model).value();
+    (*tracker)->setObjectModel(object);
+  }
+  const bool want_labels = o.labels == "oracle" || (o.labels == "auto" && (*source)->hasLabels());
+  if (o.labels != "auto" && o.labels != "oracle" && o.labels != "none")
+    return fail("--labels " + o.labels + ": must be auto, oracle or none");
+  std::string classifier_name = "none";
+  if (want_labels) {
+    auto oracle = hotrack::OracleLabelClassifier::fromSequence(o.sequence);
+    if (!oracle) return fail(oracle.status());
+    (*tracker)->setPartClassifier(std::shared_ptr<hotrack::PartClassifier>(std::move(*oracle)));
+    classifier_name = "oracle";
+  }
+
+  std::error_code ec;
+  fs::create_directories(o.out, ec);
+  if (ec) return fail("cannot create " + o.out + ": " + ec.message());
+  const std::string overlay_dir = o.out + "/overlay";
+  if (o.overlay_every > 0) {
+    fs::create_directories(overlay_dir + "/color", ec);
+    fs::create_directories(overlay_dir + "/depth", ec);
+    if (ec) return fail("cannot create " + overlay_dir + ": " + ec.message());
+  }
+  auto table = hotrack::TrackedTableWriter::open(o.out + "/tracked.csv", tableLayout());
+  if (!table) return fail(table.status());
+
+  const std::int64_t total =
+      o.frames > 0 ? std::min<std::int64_t>(o.frames, (*source)->frameCount())
+                   : (*source)->frameCount();
+  Progress progress("hotrack track", total);
+  cv::VideoWriter video;
+  hotrack::TrackingOverlayOptions overlay_options;
+  overlay_options.scale = info.camera.width < 480 ? 2 : 1;
+  const hotrack::HandModel& hand_model = (*tracker)->handModel();
+
+  hotrack::RgbdFrame frame;
+  hotrack::TrackResult result;
+  std::vector<double> total_ms;
+  std::vector<std::vector<double>> stage_ms(std::size(kStageNames));
+  std::map<std::string, int> status_counts;
+  int tracked_frames = 0;
+  hotrack::HandKinematics kinematics;
+  for (std::int64_t i = 0; i < total; ++i) {
+    status = (*source)->next(&frame);
+    if (status.code() == hotrack::StatusCode::kEndOfStream) break;
+    if (!status.ok()) return fail(status);
+    status = (*tracker)->track(frame.view(), &result);
+    if (!status.ok()) return fail(status.withContext("frame " + std::to_string(i)));
+    const char* status_name = hotrack::trackStatusName(result.status);
+    ++status_counts[status_name];
+    const bool tracked = result.status == hotrack::TrackStatus::kTracked ||
+                         result.status == hotrack::TrackStatus::kInitialised ||
+                         result.status == hotrack::TrackStatus::kLost;
+    if (tracked) ++tracked_frames;
+    total_ms.push_back(result.ms.total);
+    for (std::size_t s = 0; s < std::size(kStageNames); ++s)
+      stage_ms[s].push_back(stageValue(result.ms, int(s)));
+
+    hotrack::TrackedRow row;
+    row.frame = frame.view().index >= 0 ? frame.view().index : i;
+    row.status = status_name;
+    if (tracked) {
+      row.proposal = result.chosen_proposal;
+      row.confidence = result.confidence;
+      for (int f = 0; f < hotrack::kHandNumFingers; ++f)
+        row.fingertips[std::size_t(f)] = result.fingertips[std::size_t(f)];
+      row.hand_params = result.hand_params;
+      if (result.has_object) {
+        row.cam_from_object = result.object;
+        row.corners = result.corners;
+      }
+      for (int k = 0; k < 2; ++k)
+        for (int e = 0; e < int(std::size(kEnergyNames)); ++e)
+          row.energies.emplace_back("p" + std::to_string(k) + "_" + kEnergyNames[e],
+                                    energyValue(result.proposals[std::size_t(k)], e));
+    }
+    for (int s = 0; s < int(std::size(kStageNames)); ++s)
+      row.stage_ms.emplace_back(kStageNames[s], stageValue(result.ms, s));
+    status = (*table)->write(row);
+    if (!status.ok()) return fail(status);
+
+    const bool draw = (o.overlay_every > 0 && i % o.overlay_every == 0) || !o.video.empty();
+    if (draw) {
+      hotrack::TrackingOverlayInput in;
+      if (tracked) {
+        in.hand_keypoints = result.keypoints;
+        if (hand_model.evaluate(result.hand, &kinematics, false).ok()) {
+          in.hand_gaussians.assign(kinematics.gaussians.begin(), kinematics.gaussians.end());
+          for (int g = 0; g < hotrack::kHandNumGaussians; ++g)
+            in.hand_gaussian_parts.push_back(hand_model.gaussian(g).part);
+        }
+        if (result.has_object) {
+          in.object_shape = info.object;
+          in.cam_from_object = result.object;
+        }
+      }
+      char text[160];
+      std::snprintf(text, sizeof text, "frame %lld  %s  p%d  conf %.2f  %.2f ms",
+                    static_cast<long long>(row.frame), status_name, result.chosen_proposal,
+                    result.confidence, result.ms.total);
+      in.text = text;
+      cv::Mat colour, depth;
+      status = hotrack::drawTrackingOverlay(frame.view(), info.camera, in, overlay_options,
+                                            &colour, &depth);
+      if (!status.ok()) return fail(status.withContext("overlay of frame " + std::to_string(i)));
+      if (o.overlay_every > 0 && i % o.overlay_every == 0) {
+        if (!cv::imwrite(overlay_dir + "/color/" + frameName(row.frame), colour) ||
+            !cv::imwrite(overlay_dir + "/depth/" + frameName(row.frame), depth)) {
+          return fail("cannot write the overlay pictures in " + overlay_dir);
+        }
+      }
+      if (!o.video.empty()) {
+        cv::Mat both;
+        cv::hconcat(colour, depth, both);
+        if (!video.isOpened()) {
+          video.open(o.video, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), info.fps, both.size());
+          if (!video.isOpened()) return fail("cannot open the video " + o.video + " for writing");
+        }
+        video.write(both);
+      }
+    }
+    if (!o.quiet) progress.update("frames", i + 1, total);
+  }
+  if (!o.quiet) progress.finish();
+  status = (*table)->close();
+  if (!status.ok()) return fail(status);
+
+  nlohmann::json summary;
+  summary["sequence"] = o.sequence;
+  summary["frames"] = total_ms.size();
+  summary["tracked_frames"] = tracked_frames;
+  summary["median_ms"] = percentile(total_ms, 0.5);
+  summary["p95_ms"] = percentile(total_ms, 0.95);
+  summary["max_ms"] = total_ms.empty() ? 0.0 : *std::max_element(total_ms.begin(), total_ms.end());
+  nlohmann::json stages;
+  for (std::size_t s = 0; s < std::size(kStageNames); ++s)
+    stages[kStageNames[s]] = percentile(stage_ms[s], 0.5);
+  summary["stage_median_ms"] = stages;
+  summary["status_counts"] = status_counts;
+  summary["classifier"] = classifier_name;
+  summary["proposals"] = o.proposals;
+  summary["optimizer"] = o.optimizer;
+  summary["iterations"] = o.iterations;
+  summary["threads"] = o.threads;
+  std::ofstream out(o.out + "/summary.json");
+  out << summary.dump(2) << "\n";
+  if (!out) return fail("cannot write " + o.out + "/summary.json");
+  std::printf("tracked %d of %zu frames of %s: median %.2f ms, p95 %.2f ms per frame -> %s\n",
+              tracked_frames, total_ms.size(), o.sequence.c_str(), percentile(total_ms, 0.5),
+              percentile(total_ms, 0.95), o.out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+Command addTrackCommand(CLI::App& app) {
+  auto o = std::make_shared<TrackCliOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "track", "Track a recorded sequence: tracked.csv, overlay pictures, summary.json");
+  sub->add_option("sequence", o->sequence, "The sequence directory (sequence.yaml, depth/, ...)")
+      ->required();
+  sub->add_option("--out", o->out, "Output directory")->required();
+  sub->add_option("--labels", o->labels,
+                  "Part labels for E_s: auto (the sequence's labels/ if present), oracle, none")
+      ->capture_default_str();
+  sub->add_option("--overlay-every", o->overlay_every,
+                  "Write overlay pictures of every N-th frame; 0: none")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000000));
+  sub->add_option("--video", o->video, "Also write an MJPG video (.avi) of the overlays");
+  sub->add_option("--frames", o->frames, "Track only the first N frames; 0: all")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000000));
+  sub->add_option("--proposals", o->proposals, "both, align (E_align only), label (E_label only)")
+      ->capture_default_str();
+  sub->add_option("--optimizer", o->optimizer, "gd (gradient descent, §6) or lbfgs")
+      ->capture_default_str();
+  sub->add_option("--iterations", o->iterations, "Optimiser iterations per proposal")
+      ->capture_default_str();
+  sub->add_option("--threads", o->threads, "1 or 2 (the proposals in parallel)")
+      ->capture_default_str();
+  sub->add_flag("--no-semantic", o->no_semantic, "Ablation: w_s = 0");
+  sub->add_flag("--no-occlusion", o->no_occlusion, "Ablation: w_o = 0");
+  sub->add_flag("--no-contact", o->no_contact, "Ablation: w_c = 0");
+  sub->add_flag("--no-temporal", o->no_temporal, "Ablation: w_t = 0");
+  sub->add_flag("--data-only", o->data_only, "Ablation: E_a alone, one proposal");
+  sub->add_flag("--quiet", o->quiet, "No progress bar");
+  return [o] { return run(*o); };
+}
+
+}  // namespace hotrack_cli

@@ -1,0 +1,46 @@
+// tracker/initialise.h — automatic initialisation from one frame (no history, no ground truth):
+// place the hand on its data by the centroid and principal axes of the hand Gaussians, try
+// several orientations, optimise each briefly and keep the one E_val likes best; place the
+// object on its data the same way.
+#pragma once
+
+#include <vector>
+
+#include "hotrack/energy.h"
+#include "hotrack/optimizer.h"
+#include "hotrack/tracker.h"
+#include "hotrack/visibility.h"
+
+namespace hotrack::internal {
+
+/// What the initialiser works with; all owned by the tracker.
+struct InitWorkspace {
+  const HandModel* hand_model = nullptr;
+  const ObjectModel* object_model = nullptr;  // empty: none
+  const DataMixture* hand_data = nullptr;
+  const DataMixture* object_data = nullptr;
+  CameraIntrinsics camera;
+  VisibilityOptions visibility_options;
+  double data_self_overlap = 0;
+  EnergyTerm* search_energy = nullptr;  // minimised per hypothesis (E_label)
+  EnergyTerm* val_energy = nullptr;     // ranks the hypotheses (E_val)
+  Optimizer* search = nullptr;          // InitOptions::iterations
+  Optimizer* refine = nullptr;          // InitOptions::refine_iterations (may be null)
+  VisibilityMap* visibility = nullptr;
+  HandKinematics* kinematics = nullptr;
+  std::vector<IsotropicGaussian>* object_gaussians = nullptr;
+};
+
+/// A first object pose from the object data alone: centroid pushed back by the object's
+/// half-thickness along the viewing ray, longest axis along the data's principal axis.
+RigidPose initialObjectPose(const ObjectModel& object, const DataMixture& object_data);
+
+/// Runs the hypotheses and returns the best pose (the object's from initialObjectPose, or
+/// `object_pose` when there is no object data). Error only when the energies fail.
+Status initialiseScene(const InitOptions& options, InitWorkspace& ws,
+                       const RigidPose& object_pose, ScenePose* best, double* best_val);
+
+/// Fills EnergyInputs' visibility from `ws.visibility` computed at `pose`.
+Status computeVisibility(InitWorkspace& ws, const ScenePose& pose);
+
+}  // namespace hotrack::internal

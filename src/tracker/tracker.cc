@@ -1,0 +1,382 @@
+// The Tracker facade: per-frame state, the stages of architecture.md, the two proposals on two
+// threads and the selection of Eq. (2).
+#include "hotrack/tracker.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <memory>
+
+#include "tracker/initialise.h"
+#include "tracker/proposal_worker.h"
+
+namespace hotrack {
+inline namespace HOTRACK_ABI_NAMESPACE {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// One proposal: its objective, its optimiser and the terms evaluated for the report. Each
+// proposal owns its objects, so the two can run on two threads at once.
+struct Proposal {
+  std::unique_ptr<CombinedEnergy> objective;
+  std::unique_ptr<Optimizer> optimizer;
+  AlignmentTerm alignment;
+  SemanticTerm semantic;
+  JointLimitTerm limits;
+  TemporalTerm temporal;
+  ContactTerm contact;
+  OcclusionTerm occlusion;
+  ScenePose pose;
+  OptimizerReport report;
+  ProposalEnergies energies;
+  Status status;
+
+  explicit Proposal(const EnergyOptions& options) : alignment(options), semantic(options) {}
+};
+
+}  // namespace
+
+struct Tracker::Impl {
+  TrackerOptions options;
+  HandModel hand_model;
+  ObjectModel object_model;
+  std::shared_ptr<PartClassifier> classifier;
+
+  InputPipeline input;
+  PartHistograms histograms;
+  VisibilityMap visibility;
+  TouchSet touches;
+  HandKinematics kinematics;
+  std::vector<IsotropicGaussian> object_gaussians;
+
+  std::unique_ptr<Proposal> proposals[2];
+  std::unique_ptr<CombinedEnergy> init_search, init_val;
+  std::unique_ptr<Optimizer> init_optimizer, refine_optimizer;
+  std::unique_ptr<internal::ProposalWorker> worker;
+  std::function<void()> worker_job;
+
+  bool initialised = false;
+  bool object_initialised = false;
+  int poor_frames = 0;
+  ScenePose previous, before_previous;
+  EnergyInputs inputs;
+
+  Status build();
+  Status trackFrame(const RgbdFrameView& frame, TrackResult* result);
+  void runProposal(int k);
+  void fillEnergies(Proposal& p);
+  void fillResult(const ScenePose& pose, TrackResult* result);
+};
+
+Status Tracker::Impl::build() {
+  for (int k = 0; k < 2; ++k) {
+    proposals[k] = std::make_unique<Proposal>(options.energy);
+    auto objective = CombinedEnergy::create(k == 0 ? EnergyKind::kAlign : EnergyKind::kLabel,
+                                            options.weights, options.energy);
+    HOTRACK_RETURN_IF_ERROR(objective.status());
+    proposals[k]->objective = std::move(objective).value();
+    auto optimizer = Optimizer::create(options.optimizer);
+    HOTRACK_RETURN_IF_ERROR(optimizer.status());
+    proposals[k]->optimizer = std::move(optimizer).value();
+  }
+  auto search = CombinedEnergy::create(EnergyKind::kLabel, options.weights, options.energy);
+  HOTRACK_RETURN_IF_ERROR(search.status());
+  init_search = std::move(search).value();
+  auto val = CombinedEnergy::create(EnergyKind::kVal, options.weights, options.energy);
+  HOTRACK_RETURN_IF_ERROR(val.status());
+  init_val = std::move(val).value();
+  OptimizerOptions init_options = options.optimizer;
+  init_options.iterations = options.init.iterations;
+  auto init_opt = Optimizer::create(init_options);
+  HOTRACK_RETURN_IF_ERROR(init_opt.status().withContext("init"));
+  init_optimizer = std::move(init_opt).value();
+  if (options.init.refine_iterations > 0) {
+    init_options.iterations = options.init.refine_iterations;
+    auto refine = Optimizer::create(init_options);
+    HOTRACK_RETURN_IF_ERROR(refine.status().withContext("init"));
+    refine_optimizer = std::move(refine).value();
+  }
+  if (options.two_threads && options.proposals == ProposalMode::kBoth) {
+    worker = std::make_unique<internal::ProposalWorker>();
+    worker_job = [this] { runProposal(1); };
+  }
+  return Status();
+}
+
+void Tracker::Impl::runProposal(int k) {
+  Proposal& p = *proposals[k];
+  p.pose = previous;
+  p.status = p.optimizer->minimize(*p.objective, inputs, &p.pose, &p.report);
+  if (!p.status.ok()) return;
+  fillEnergies(p);
+}
+
+void Tracker::Impl::fillEnergies(Proposal& p) {
+  ProposalEnergies& e = p.energies;
+  const EnergyWeights& w = options.weights;
+  auto value = [&](EnergyTerm& term) {
+    double v = 0;
+    const Status s = term.evaluate(inputs, p.pose, &v, nullptr);
+    if (!s.ok() && p.status.ok()) p.status = s;
+    return v;
+  };
+  e.alignment = value(p.alignment);
+  e.semantic = value(p.semantic);
+  e.joint_limits = value(p.limits);
+  e.temporal = value(p.temporal);
+  e.contact = value(p.contact);
+  e.occlusion = value(p.occlusion);
+  e.align = e.alignment + w.limits * e.joint_limits + w.temporal * e.temporal +
+            w.contact * e.contact + w.occlusion * e.occlusion;
+  e.label = e.alignment + w.semantic * e.semantic + w.limits * e.joint_limits;
+  e.val = e.alignment + w.limits * e.joint_limits;
+  e.evaluations = p.report.evaluations;
+}
+
+void Tracker::Impl::fillResult(const ScenePose& pose, TrackResult* result) {
+  result->hand = pose.hand;
+  result->hand_params = pose.hand.toVector();
+  if (hand_model.evaluate(pose.hand, &kinematics, false).ok()) {
+    result->keypoints = kinematics.keypoints;
+    for (int f = 0; f < kHandNumFingers; ++f)
+      result->fingertips[std::size_t(f)] = kinematics.fingertip(static_cast<HandFinger>(f));
+  }
+  result->has_object = !object_model.empty() && object_initialised;
+  result->object = pose.object;
+  result->corners = {};
+  if (result->has_object) result->corners = object_model.cornersInCamera(pose.object);
+}
+
+Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result) {
+  const Clock::time_point start = Clock::now();
+  result->ms = StageTimes();
+  result->frame_index = frame.index;
+  result->proposals = {};
+  result->touches = 0;
+  const CameraIntrinsics& camera = options.camera;
+  HOTRACK_RETURN_IF_ERROR(frame.validate(camera.width, camera.height).withContext("frame"));
+
+  // 1–2: depth cut and colour segmentation of the object.
+  Clock::time_point t = Clock::now();
+  HOTRACK_RETURN_IF_ERROR(input.segment(frame, camera, options.input));
+  result->ms.segment = msSince(t);
+
+  // 3: part classification of the hand pixels.
+  const PartHistogramView* hist = nullptr;
+  PartHistogramView hist_view;
+  if (classifier) {
+    t = Clock::now();
+    PartClassifierInput in;
+    in.frame = frame;
+    in.hand_depth = DepthMmView{input.segmented().handDepthMm(), camera.width, camera.height};
+    in.roi = input.segmented().roi();
+    in.camera = camera;
+    if (initialised) in.previous_hand_rotation = previous.hand.rotation;
+    HOTRACK_RETURN_IF_ERROR(classifier->classify(in, &histograms).withContext("classifier"));
+    hist_view = histograms.view();
+    hist = &hist_view;
+    result->ms.classify = msSince(t);
+  }
+
+  // 4: the data mixtures.
+  t = Clock::now();
+  const Status built = input.buildMixtures(hist);
+  result->ms.mixture = msSince(t);
+  const DataMixture& hand_data = input.handMixture();
+  const DataMixture& object_data = input.objectMixture();
+  result->hand_data_gaussians = hand_data.size();
+  result->object_data_gaussians = object_data.size();
+  if (!built.ok() && built.code() != StatusCode::kNotFound) return built;
+  if (!built.ok() || hand_data.size() < options.init.min_hand_gaussians) {
+    // No hand: keep the last pose, re-initialise when it comes back (§8 "fast recovery").
+    result->status = TrackStatus::kNoHand;
+    initialised = false;
+    poor_frames = 0;
+    fillResult(previous, result);
+    result->confidence = 0;
+    result->ms.total = msSince(start);
+    return Status();
+  }
+  const bool has_object = !object_model.empty();
+  const double self_overlap = dataSelfOverlap(&hand_data, has_object ? &object_data : nullptr);
+
+  // Automatic initialisation from the frame alone.
+  TrackStatus status = TrackStatus::kTracked;
+  if (has_object && !object_initialised && !object_data.empty()) {
+    previous.object = internal::initialObjectPose(object_model, object_data);
+    before_previous.object = previous.object;
+    object_initialised = true;
+  }
+  if (!initialised) {
+    t = Clock::now();
+    internal::InitWorkspace ws;
+    ws.hand_model = &hand_model;
+    ws.object_model = has_object ? &object_model : nullptr;
+    ws.hand_data = &hand_data;
+    ws.object_data = has_object ? &object_data : nullptr;
+    ws.camera = camera;
+    ws.visibility_options = options.visibility;
+    ws.data_self_overlap = self_overlap;
+    ws.search_energy = init_search.get();
+    ws.val_energy = init_val.get();
+    ws.search = init_optimizer.get();
+    ws.refine = refine_optimizer.get();
+    ws.visibility = &visibility;
+    ws.kinematics = &kinematics;
+    ws.object_gaussians = &object_gaussians;
+    ScenePose best;
+    double best_val = 0;
+    HOTRACK_RETURN_IF_ERROR(
+        internal::initialiseScene(options.init, ws, previous.object, &best, &best_val));
+    previous = before_previous = best;
+    touches.clear();
+    initialised = true;
+    poor_frames = 0;
+    status = TrackStatus::kInitialised;
+    result->ms.initialise = msSince(t);
+  }
+
+  // 5: visibility f_i, f̂_i and the touch set at the last pose (§5, §7).
+  t = Clock::now();
+  HOTRACK_RETURN_IF_ERROR(hand_model.evaluate(previous.hand, &kinematics, false));
+  object_gaussians.clear();
+  if (has_object) object_model.gaussiansInCamera(previous.object, &object_gaussians);
+  const int object_count = static_cast<int>(object_gaussians.size());
+  HOTRACK_RETURN_IF_ERROR(visibility.compute(camera, kinematics.gaussians.data(),
+                                             kHandNumGaussians, object_gaussians.data(),
+                                             object_count, options.visibility));
+  HOTRACK_RETURN_IF_ERROR(touches.update(hand_model, kinematics, object_gaussians.data(),
+                                         object_count, options.touch));
+  inputs = EnergyInputs();
+  inputs.hand_model = &hand_model;
+  inputs.object_model = has_object ? &object_model : nullptr;
+  inputs.hand_data = &hand_data;
+  inputs.object_data = has_object ? &object_data : nullptr;
+  inputs.hand_visibility = visibility.visibility().data();
+  inputs.object_visibility = visibility.visibility().data() + kHandNumGaussians;
+  inputs.occlusion_weights = visibility.occlusionWeights().data();
+  inputs.previous = previous;
+  inputs.before_previous = before_previous;
+  inputs.touches = touches.constraints().data();
+  inputs.touch_count = static_cast<int>(touches.constraints().size());
+  inputs.data_self_overlap = self_overlap;
+  result->touches = inputs.touch_count;
+  result->ms.visibility = msSince(t);
+
+  // 6: the proposals, concurrently, and the selection of Eq. (2).
+  t = Clock::now();
+  const bool run0 = options.proposals != ProposalMode::kLabelOnly;
+  const bool run1 = options.proposals != ProposalMode::kAlignOnly;
+  if (run0 && run1 && worker) {
+    worker->start(worker_job);
+    runProposal(0);
+    worker->wait();
+  } else {
+    if (run0) runProposal(0);
+    if (run1) runProposal(1);
+  }
+  for (int k = 0; k < 2; ++k) {
+    const bool ran = k == 0 ? run0 : run1;
+    if (ran) HOTRACK_RETURN_IF_ERROR(proposals[k]->status.withContext("proposal " + std::to_string(k)));
+  }
+  int chosen = run0 ? 0 : 1;
+  if (run0 && run1 &&
+      proposals[1]->energies.val < options.label_preference * proposals[0]->energies.val) {
+    chosen = 1;
+  }
+  result->ms.optimise = msSince(t);
+  for (int k = 0; k < 2; ++k) {
+    const bool ran = k == 0 ? run0 : run1;
+    if (ran) result->proposals[std::size_t(k)] = proposals[k]->energies;
+  }
+  result->chosen_proposal = chosen;
+  const ScenePose& best = proposals[chosen]->pose;
+
+  // 7: confidence, loss, history.
+  const double residual = self_overlap > 0
+                              ? proposals[chosen]->energies.alignment / self_overlap
+                              : 1.0;
+  result->confidence = std::clamp(1.0 - residual, 0.0, 1.0);
+  if (result->confidence < options.lost_confidence) {
+    ++poor_frames;
+  } else {
+    poor_frames = 0;
+  }
+  if (poor_frames >= options.lost_frames) {
+    status = TrackStatus::kLost;
+    initialised = false;
+    poor_frames = 0;
+  }
+  before_previous = previous;
+  previous = best;
+  result->status = status;
+  fillResult(best, result);
+  result->ms.total = msSince(start);
+  return Status();
+}
+
+// ---- Tracker ----
+
+Tracker::Tracker(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Tracker::~Tracker() = default;
+
+Expected<std::unique_ptr<Tracker>> Tracker::create(const TrackerOptions& options) {
+  HOTRACK_RETURN_IF_ERROR(options.validate());
+  auto impl = std::make_unique<Impl>();
+  impl->options = options;
+  auto model = HandModel::defaultModel(options.hand_side, options.hand_scale);
+  HOTRACK_RETURN_IF_ERROR(model.status());
+  impl->hand_model = *model;
+  HOTRACK_RETURN_IF_ERROR(impl->build());
+  return std::unique_ptr<Tracker>(new Tracker(std::move(impl)));
+}
+
+Status Tracker::track(const RgbdFrameView& frame, TrackResult* result) {
+  if (result == nullptr) return invalidArgument("track: result is null");
+  const Status s = impl_->trackFrame(frame, result);
+  if (!s.ok()) {
+    // A bad frame changes nothing: the history stays as it was before this call.
+    result->status = TrackStatus::kNoHand;
+    result->ms.total = 0;
+  }
+  return s;
+}
+
+void Tracker::reset() {
+  impl_->initialised = false;
+  impl_->object_initialised = false;
+  impl_->poor_frames = 0;
+  impl_->touches.clear();
+  impl_->previous = impl_->before_previous = ScenePose();
+}
+
+void Tracker::setHandModel(const HandModel& model) {
+  impl_->hand_model = model;
+  reset();
+}
+
+void Tracker::setObjectModel(const ObjectModel& model) {
+  impl_->object_model = model;
+  reset();
+}
+
+void Tracker::setPartClassifier(std::shared_ptr<PartClassifier> classifier) {
+  impl_->classifier = std::move(classifier);
+}
+
+const TrackerOptions& Tracker::options() const { return impl_->options; }
+const HandModel& Tracker::handModel() const { return impl_->hand_model; }
+const ObjectModel& Tracker::objectModel() const { return impl_->object_model; }
+const InputPipeline& Tracker::lastInput() const { return impl_->input; }
+const VisibilityMap& Tracker::lastVisibility() const { return impl_->visibility; }
+
+}  // namespace HOTRACK_ABI_NAMESPACE
+}  // namespace hotrack

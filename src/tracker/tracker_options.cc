@@ -1,0 +1,98 @@
+// TrackerOptions and InitOptions validation, and the status names.
+#include <cmath>
+#include <sstream>
+
+#include "hotrack/tracker.h"
+
+namespace hotrack {
+inline namespace HOTRACK_ABI_NAMESPACE {
+
+namespace {
+
+std::string message(const char* name, double value, const char* requirement) {
+  std::ostringstream out;
+  out << name << " = " << value << ": " << requirement;
+  return out.str();
+}
+
+Status checkInt(const char* name, int value, int lo, int hi) {
+  if (value < lo || value > hi) {
+    return invalidArgument(std::string(name) + " = " + std::to_string(value) + ": must be " +
+                           std::to_string(lo) + " to " + std::to_string(hi));
+  }
+  return Status();
+}
+
+}  // namespace
+
+TrackerOptions TrackerOptions::forSequence(const SequenceInfo& info) {
+  TrackerOptions o;
+  o.camera = info.camera;
+  o.hand_side = info.hand_side;
+  o.hand_scale = info.hand_scale;
+  if (info.has_hsv) {
+    HsvRange range;
+    range.h_low = info.hsv_low[0];
+    range.s_low = info.hsv_low[1];
+    range.v_low = info.hsv_low[2];
+    range.h_high = info.hsv_high[0];
+    range.s_high = info.hsv_high[1];
+    range.v_high = info.hsv_high[2];
+    o.input.object.colors.push_back(range);
+  }
+  return o;
+}
+
+Status InitOptions::validate() const {
+  HOTRACK_RETURN_IF_ERROR(checkInt("init.hypotheses", hypotheses, 1, 64));
+  HOTRACK_RETURN_IF_ERROR(checkInt("init.iterations", iterations, 1, 1000));
+  HOTRACK_RETURN_IF_ERROR(checkInt("init.refine_iterations", refine_iterations, 0, 1000));
+  return checkInt("init.min_hand_gaussians", min_hand_gaussians, 1, 10000);
+}
+
+Status TrackerOptions::validate() const {
+  HOTRACK_RETURN_IF_ERROR(camera.validate().withContext("tracker.camera"));
+  if (!(hand_scale >= 0.3 && hand_scale <= 3.0)) {
+    return invalidArgument(message("tracker.hand_scale", hand_scale, "must be in [0.3, 3]"));
+  }
+  if (hand_side != HandSide::kLeft && hand_side != HandSide::kRight) {
+    return invalidArgument("tracker.hand_side: unknown value");
+  }
+  HOTRACK_RETURN_IF_ERROR(input.validate());
+  HOTRACK_RETURN_IF_ERROR(visibility.validate());
+  HOTRACK_RETURN_IF_ERROR(weights.validate());
+  HOTRACK_RETURN_IF_ERROR(energy.validate());
+  HOTRACK_RETURN_IF_ERROR(touch.validate());
+  HOTRACK_RETURN_IF_ERROR(optimizer.validate());
+  HOTRACK_RETURN_IF_ERROR(init.validate());
+  if (proposals != ProposalMode::kBoth && proposals != ProposalMode::kAlignOnly &&
+      proposals != ProposalMode::kLabelOnly) {
+    return invalidArgument("tracker.proposals: unknown value");
+  }
+  if (!(label_preference >= 0.5 && label_preference <= 2.0)) {
+    return invalidArgument(
+        message("tracker.label_preference", label_preference, "must be in [0.5, 2]"));
+  }
+  if (!(lost_confidence >= 0.0 && lost_confidence <= 1.0)) {
+    return invalidArgument(
+        message("tracker.lost_confidence", lost_confidence, "must be in [0, 1]"));
+  }
+  return checkInt("tracker.lost_frames", lost_frames, 1, 1000);
+}
+
+const char* trackStatusName(TrackStatus status) {
+  switch (status) {
+    case TrackStatus::kTracked:
+      return "tracked";
+    case TrackStatus::kInitialised:
+      return "initialised";
+    case TrackStatus::kNoHand:
+      return "no_hand";
+    case TrackStatus::kLost:
+      return "lost";
+  }
+  return "unknown";
+}
+
+}  // namespace HOTRACK_ABI_NAMESPACE
+}  // namespace hotrack
