@@ -149,6 +149,13 @@ struct HOTRACK_EXPORT EnergyOptions {
   /// r_max of E_s (Eq. 7), mm; > 0, default 300 (§7: 30 cm).
   double semantic_cutoff_mm = 300.0;
   EnergyPrecision precision = EnergyPrecision::kFast;
+  /// β, the weight of E_a's model–model part Σ f_i f_j O_ij; [0, 1], default 1 (Eq. 5 as
+  /// written). The model's Gaussians are volumetric (σ ≈ 10 mm) and the data's are small ones
+  /// on the visible surface (σ ≈ 2–5 mm), so at β = 1 the model's self-repulsion is as strong
+  /// as its attraction to the data and the minimum sits 10–30 mm from the true pose; the
+  /// tracker uses a smaller β (TrackerOptions). β = 1/w_d is the same as giving every data
+  /// Gaussian the weight w_d instead of 1 (up to a constant factor).
+  double self_overlap_weight = 1.0;
   /// ok, or an error naming the field ("energy.semantic_cutoff_mm = 0: must be > 0").
   Status validate() const;
 };
@@ -195,6 +202,17 @@ class HOTRACK_EXPORT AlignmentTerm final : public EnergyTerm {
   double accumulate(const internal::PosedScene& scene, double weight,
                     internal::SceneGradient* gradient) override;
 
+  /// The integrals of the last evaluation: ∫M_d² (the inputs' data_self_overlap), ∫M_m²
+  /// (Σ f_i f_j O_ij, before β) and ∫M_d M_m (Σ f_i O_ij); E_a = data + β model − 2 cross.
+  /// cross / √(data · model) is the cosine similarity of data and model (the tracker's
+  /// confidence).
+  struct Parts {
+    double data = 0;
+    double model = 0;
+    double cross = 0;
+  };
+  const Parts& lastParts() const { return parts_; }
+
  private:
   double objectSelfOverlap(const internal::PosedScene& scene);
 
@@ -204,6 +222,7 @@ class HOTRACK_EXPORT AlignmentTerm final : public EnergyTerm {
   std::vector<float> cached_weights_;           // …the weights it was computed with…
   std::vector<IsotropicGaussian> cached_local_;  // …and the model's Gaussians
   double cached_self_overlap_ = 0;
+  Parts parts_;
 };
 
 /// E_s, Eq. (6)–(7): every model Gaussian (regardless of visibility) against the data Gaussians

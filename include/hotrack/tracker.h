@@ -57,6 +57,13 @@ struct HOTRACK_EXPORT InitOptions {
   Status validate() const;
 };
 
+/// The energy options the tracker starts from: EnergyOptions with self_overlap_weight 0.3.
+inline EnergyOptions trackerEnergyDefaults() {
+  EnergyOptions o;
+  o.self_overlap_weight = 0.3;
+  return o;
+}
+
 struct HOTRACK_EXPORT TrackerOptions {
   /// The depth camera; required (validated: size and intrinsics > 0).
   CameraIntrinsics camera;
@@ -67,7 +74,10 @@ struct HOTRACK_EXPORT TrackerOptions {
   InputOptions input;            ///< depth cut, object colours, quadtree (§3, §5)
   VisibilityOptions visibility;  ///< the occlusion map of f_i and f̂_i (§5, §7)
   EnergyWeights weights;         ///< w_p, w_t, w_s, w_c, w_o (§7)
-  EnergyOptions energy;          ///< r_max, precision
+  /// r_max, precision, β. The tracker's β (energy.self_overlap_weight) defaults to 0.3, not
+  /// Eq. 5's 1: measured on the generated sequences (docs/accuracy.md), the automatically
+  /// initialised error drops from 57–105 mm to 36–69 mm combined; see EnergyOptions.
+  EnergyOptions energy = trackerEnergyDefaults();
   TouchOptions touch;            ///< δ_R of the contact set (§7)
   OptimizerOptions optimizer;    ///< per proposal; default 10 gradient-descent iterations (§6)
   InitOptions init;
@@ -79,7 +89,8 @@ struct HOTRACK_EXPORT TrackerOptions {
   /// default true. False runs them one after the other on the calling thread.
   bool two_threads = true;
   /// Confidence below which a frame counts as poorly explained; [0, 1], default 0.35.
-  /// confidence = 1 − E_a / ∫M_d² (0: the model explains nothing of the data, 1: all of it).
+  /// confidence = ∫M_d M_m / √(∫M_d² ∫M_m²), the cosine similarity of the data and model
+  /// mixtures (AlignmentTerm::Parts): 0 when they do not overlap, 1 when proportional.
   double lost_confidence = 0.35;
   /// Consecutive poorly explained frames after which tracking is lost and the next frame
   /// re-initialises; 1 to 1000, default 5.
@@ -136,7 +147,7 @@ struct HOTRACK_EXPORT TrackResult {
   std::array<std::optional<Eigen::Vector3d>, 3> corners{};  ///< c0–c2 (sequence-format.md)
   int chosen_proposal = 0;  ///< 0 = E_align, 1 = E_label
   std::array<ProposalEnergies, 2> proposals{};
-  /// 1 − E_a / ∫M_d² at the chosen pose, clamped to [0, 1].
+  /// The cosine similarity of data and model at the chosen pose, [0, 1] (lost_confidence).
   double confidence = 0;
   int hand_data_gaussians = 0;
   int object_data_gaussians = 0;
@@ -161,6 +172,10 @@ class HOTRACK_EXPORT Tracker {
 
   /// Forgets the history: the next frame initialises.
   void reset();
+  /// Starts from a known pose instead of the automatic initialisation: the next frame is
+  /// tracked from `pose` (for a user who knows where the hand is, and for ablations that
+  /// separate tracking from initialisation). Error when the pose is not finite.
+  Status setPose(const ScenePose& pose);
   /// Replaces the hand model (side, scale, bones); resets the tracker.
   void setHandModel(const HandModel& model);
   /// Sets the object (an empty ObjectModel: hand only); resets the tracker.

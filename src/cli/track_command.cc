@@ -39,12 +39,14 @@ struct TrackCliOptions {
   std::string optimizer = "gd";
   int iterations = 10;
   int threads = 2;
+  double self_overlap_weight = -1;
   bool no_semantic = false;
   bool no_occlusion = false;
   bool no_contact = false;
   bool no_temporal = false;
   bool data_only = false;
   bool quiet = false;
+  bool init_from_truth = false;
 };
 
 int fail(const hotrack::Status& status) {
@@ -121,6 +123,7 @@ hotrack::Status applyFlags(const TrackCliOptions& o, hotrack::TrackerOptions* op
   if (o.threads != 1 && o.threads != 2)
     return hotrack::invalidArgument("--threads " + std::to_string(o.threads) + ": must be 1 or 2");
   options->two_threads = o.threads == 2;
+  if (o.self_overlap_weight >= 0) options->energy.self_overlap_weight = o.self_overlap_weight;
   if (o.no_semantic) options->weights.semantic = 0;
   if (o.no_occlusion) options->weights.occlusion = 0;
   if (o.no_contact) options->weights.contact = 0;
@@ -130,6 +133,28 @@ hotrack::Status applyFlags(const TrackCliOptions& o, hotrack::TrackerOptions* op
     options->proposals = hotrack::ProposalMode::kAlignOnly;
   }
   return options->validate();
+}
+
+// The first frame's pose from the synthetic ground truth's extra columns (synth.h).
+hotrack::Status startFromTruth(const hotrack::ImageSequenceSource& source,
+                               hotrack::Tracker* tracker) {
+  auto truth = source.readGroundTruth();
+  if (!truth) return truth.status();
+  const std::vector<std::string> names = hotrack::benchmarkExtraColumns();
+  if (truth->rows.empty() || truth->extra_columns != names)
+    return hotrack::invalidArgument(
+        "--init-from-groundtruth: groundtruth.csv has no hand_* / object_* pose columns");
+  const auto& extra = truth->rows.front().extra;
+  for (const auto& v : extra)
+    if (!v) return hotrack::invalidArgument("--init-from-groundtruth: the first pose is empty");
+  std::array<double, hotrack::kHandNumDofs> hand{};
+  for (int i = 0; i < hotrack::kHandNumDofs; ++i) hand[std::size_t(i)] = *extra[std::size_t(i)];
+  hotrack::ScenePose pose;
+  pose.hand = hotrack::HandPose::fromVector(hand);
+  const Eigen::Quaterniond q(*extra[26], *extra[27], *extra[28], *extra[29]);
+  pose.object = hotrack::RigidPose::fromQuaternion(
+      q, Eigen::Vector3d(*extra[30], *extra[31], *extra[32]));
+  return tracker->setPose(pose);
 }
 
 int run(const TrackCliOptions& o) {
@@ -159,6 +184,10 @@ int run(const TrackCliOptions& o) {
     classifier_name = "oracle";
   }
 
+  if (o.init_from_truth) {
+    status = startFromTruth(**source, tracker->get());
+    if (!status.ok()) return fail(status);
+  }
   std::error_code ec;
   fs::create_directories(o.out, ec);
   if (ec) return fail("cannot create " + o.out + ": " + ec.message());
@@ -326,12 +355,18 @@ Command addTrackCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--threads", o->threads, "1 or 2 (the proposals in parallel)")
       ->capture_default_str();
+  sub->add_option("--self-overlap-weight", o->self_overlap_weight,
+                  "β of E_a's model–model part, [0, 1]; default: the tracker's")
+      ->check(CLI::Range(0.0, 1.0));
   sub->add_flag("--no-semantic", o->no_semantic, "Ablation: w_s = 0");
   sub->add_flag("--no-occlusion", o->no_occlusion, "Ablation: w_o = 0");
   sub->add_flag("--no-contact", o->no_contact, "Ablation: w_c = 0");
   sub->add_flag("--no-temporal", o->no_temporal, "Ablation: w_t = 0");
   sub->add_flag("--data-only", o->data_only, "Ablation: E_a alone, one proposal");
   sub->add_flag("--quiet", o->quiet, "No progress bar");
+  sub->add_flag("--init-from-groundtruth", o->init_from_truth,
+                "Ablation: start from the ground-truth pose of the first frame (the synthetic "
+                "sequences' hand_* and object_* columns) instead of initialising automatically");
   return [o] { return run(*o); };
 }
 

@@ -88,18 +88,19 @@ Status EnergyInputs::validate() const {
   }
   for (int i = 0; i < touch_count; ++i) {
     const TouchConstraint& t = touches[i];
-    const std::string name = "energy inputs: touches[" + std::to_string(i) + "]";
+    // Built only on failure: validate() runs on every evaluation and must not allocate.
+    auto name = [i] { return "energy inputs: touches[" + std::to_string(i) + "]"; };
     if (t.hand_gaussian < 0 || t.hand_gaussian >= kHandNumGaussians) {
-      return invalidArgument(name + ".hand_gaussian = " + std::to_string(t.hand_gaussian) +
+      return invalidArgument(name() + ".hand_gaussian = " + std::to_string(t.hand_gaussian) +
                              ": must be in [0, 30)");
     }
     if (t.object_gaussian < 0 || t.object_gaussian >= object_count) {
-      return invalidArgument(name + ".object_gaussian = " + std::to_string(t.object_gaussian) +
+      return invalidArgument(name() + ".object_gaussian = " + std::to_string(t.object_gaussian) +
                              ": must be in [0, " + std::to_string(object_count) + ")");
     }
     if (!std::isfinite(t.target_mm) || t.target_mm < 0) {
       return invalidArgument(
-          energyValueMessage(name + ".target_mm", t.target_mm, "must be finite and >= 0"));
+          energyValueMessage(name() + ".target_mm", t.target_mm, "must be finite and >= 0"));
     }
   }
   if (!std::isfinite(data_self_overlap)) {
@@ -126,6 +127,10 @@ Status EnergyOptions::validate() const {
   if (!(std::isfinite(semantic_cutoff_mm) && semantic_cutoff_mm > 0)) {
     return invalidArgument(
         energyValueMessage("energy.semantic_cutoff_mm", semantic_cutoff_mm, "must be > 0"));
+  }
+  if (!(self_overlap_weight >= 0.0 && self_overlap_weight <= 1.0)) {
+    return invalidArgument(energyValueMessage("energy.self_overlap_weight", self_overlap_weight,
+                                              "must be in [0, 1]"));
   }
   if (precision != EnergyPrecision::kFast && precision != EnergyPrecision::kReference) {
     return invalidArgument("energy.precision: unknown value");

@@ -65,7 +65,8 @@ AlignmentTerm::AlignmentTerm(const EnergyOptions& options) : options_(options) {
 
 double AlignmentTerm::accumulate(const PosedScene& scene, double weight,
                                  SceneGradient* gradient) {
-  double total = scene.inputs().data_self_overlap;
+  Parts parts;
+  parts.data = scene.inputs().data_self_overlap;
   for (int kind = 0; kind < 2; ++kind) {
     const bool hand = kind == 0;
     const GaussianArrays model = hand ? scene.handArrays().arrays() : scene.objectArrays().arrays();
@@ -77,18 +78,20 @@ double AlignmentTerm::accumulate(const PosedScene& scene, double weight,
     auto mean_of = [&](int i) {
       return hand ? gradient->handMean(i) : gradient->objectMean(i);
     };
+    const double beta = options_.self_overlap_weight;
+    const bool hand_self = hand;
     if (!hand) {
       // Rigid: the object's model–model part has no gradient and changes only with f_i.
-      total += objectSelfOverlap(scene);
+      parts.model += objectSelfOverlap(scene);
     } else {
       // Model–model: Σ_ij w_i w_j O_ij; each pair counts twice in ∂/∂μ_k, hence 2 w_k.
       overlap(options_.precision, model, model, row_value_.data(), grad);
     }
-    for (int i = 0; hand && i < model.count; ++i) {
-      total += double(model.weight[i]) * row_value_[std::size_t(i)];
+    for (int i = 0; hand_self && i < model.count; ++i) {
+      parts.model += double(model.weight[i]) * row_value_[std::size_t(i)];
       if (grad) {
         double* m = mean_of(i);
-        const double s = 2.0 * weight * model.weight[i];
+        const double s = 2.0 * beta * weight * model.weight[i];
         for (int c = 0; c < 3; ++c) m[c] += s * row_grad_[std::size_t(3 * i + c)];
       }
     }
@@ -96,7 +99,7 @@ double AlignmentTerm::accumulate(const PosedScene& scene, double weight,
     // Data–model: −2 Σ_ij w_i O_ij (data weights 1).
     overlap(options_.precision, model, data, row_value_.data(), grad);
     for (int i = 0; i < model.count; ++i) {
-      total -= 2.0 * double(model.weight[i]) * row_value_[std::size_t(i)];
+      parts.cross += double(model.weight[i]) * row_value_[std::size_t(i)];
       if (grad) {
         double* m = mean_of(i);
         const double s = -2.0 * weight * model.weight[i];
@@ -104,7 +107,8 @@ double AlignmentTerm::accumulate(const PosedScene& scene, double weight,
       }
     }
   }
-  return total;
+  parts_ = parts;
+  return parts.data + options_.self_overlap_weight * parts.model - 2.0 * parts.cross;
 }
 
 double AlignmentTerm::objectSelfOverlap(const PosedScene& scene) {

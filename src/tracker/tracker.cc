@@ -37,6 +37,7 @@ struct Proposal {
   ScenePose pose;
   OptimizerReport report;
   ProposalEnergies energies;
+  double similarity = 0;  // cosine of data and model mixtures at the optimum
   Status status;
 
   explicit Proposal(const EnergyOptions& options) : alignment(options), semantic(options) {}
@@ -129,6 +130,10 @@ void Tracker::Impl::fillEnergies(Proposal& p) {
     return v;
   };
   e.alignment = value(p.alignment);
+  const AlignmentTerm::Parts& parts = p.alignment.lastParts();
+  p.similarity = parts.data > 0 && parts.model > 0
+                     ? parts.cross / std::sqrt(parts.data * parts.model)
+                     : 0.0;
   e.semantic = value(p.semantic);
   e.joint_limits = value(p.limits);
   e.temporal = value(p.temporal);
@@ -301,10 +306,7 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
   const ScenePose& best = proposals[chosen]->pose;
 
   // 7: confidence, loss, history.
-  const double residual = self_overlap > 0
-                              ? proposals[chosen]->energies.alignment / self_overlap
-                              : 1.0;
-  result->confidence = std::clamp(1.0 - residual, 0.0, 1.0);
+  result->confidence = std::clamp(proposals[chosen]->similarity, 0.0, 1.0);
   if (result->confidence < options.lost_confidence) {
     ++poor_frames;
   } else {
@@ -356,6 +358,15 @@ void Tracker::reset() {
   impl_->poor_frames = 0;
   impl_->touches.clear();
   impl_->previous = impl_->before_previous = ScenePose();
+}
+
+Status Tracker::setPose(const ScenePose& pose) {
+  if (!pose.finite()) return invalidArgument("setPose: the pose is not finite");
+  reset();
+  impl_->previous = impl_->before_previous = pose;
+  impl_->initialised = true;
+  impl_->object_initialised = true;
+  return Status();
 }
 
 void Tracker::setHandModel(const HandModel& model) {

@@ -693,15 +693,8 @@ TEST(TouchSet, FindsContactsOfARenderedGrasp) {
 
 // ---- No allocation per evaluation ----
 //
-// DISABLED_ until src/energy is fixed (two allocations per evaluation, found by these tests):
-//  * EnergyInputs::validate (src/energy/energy_inputs.cc:91, the touch loop) builds the message
-//    prefix `name = "energy inputs: touches[" + std::to_string(i) + "]"` for every constraint
-//    on every call, valid or not: 2 heap strings per touch per evaluation. Build it only in the
-//    error branches.
-//  * PosedScene::prepare (src/energy/posed_scene.cc:55) passes the literal "energy: hand pose"
-//    (17 characters, beyond the short-string buffer) to Status::withContext(const
-//    std::string&), constructing a heap string on every call even when the status is ok. Call
-//    withContext only when evaluate failed.
+// An evaluation validates its inputs and poses the scene; neither may allocate (both once
+// built error strings eagerly: these tests found it).
 
 struct SteadyStateScene {
   std::unique_ptr<EnergyScene> scene;
@@ -746,7 +739,7 @@ void expectCombinedEvaluationsDoNotAllocate(const SteadyStateScene& s) {
   }
 }
 
-TEST(SteadyState, DISABLED_EvaluationsDoNotAllocate) {
+TEST(SteadyState, EvaluationsDoNotAllocate) {
   const SteadyStateScene s = steadyStateScene();
   ASSERT_NE(s.scene, nullptr);
   ASSERT_GE(s.inputs[0].touch_count, 1);
@@ -754,7 +747,7 @@ TEST(SteadyState, DISABLED_EvaluationsDoNotAllocate) {
 }
 
 // The first bug alone: validate with touch constraints.
-TEST(SteadyState, DISABLED_ValidateWithTouchesDoesNotAllocate) {
+TEST(SteadyState, ValidateWithTouchesDoesNotAllocate) {
   const SteadyStateScene s = steadyStateScene();
   ASSERT_NE(s.scene, nullptr);
   ASSERT_GE(s.inputs[0].touch_count, 1);
@@ -764,7 +757,7 @@ TEST(SteadyState, DISABLED_ValidateWithTouchesDoesNotAllocate) {
 }
 
 // The second bug alone: no touches, so validate does not allocate (checked), yet evaluate does.
-TEST(SteadyState, DISABLED_EvaluationsWithoutTouchesDoNotAllocate) {
+TEST(SteadyState, EvaluationsWithoutTouchesDoNotAllocate) {
   SteadyStateScene s = steadyStateScene();
   ASSERT_NE(s.scene, nullptr);
   for (EnergyInputs& in : s.inputs) {
