@@ -83,6 +83,82 @@ RigidPose initialObjectPose(const ObjectModel& object, const DataMixture& object
   return pose;
 }
 
+namespace {
+
+// The 24 rotations that permute the axes with signs (the proper signed permutation matrices).
+std::vector<Eigen::Matrix3d> axisRotations() {
+  std::vector<Eigen::Matrix3d> out;
+  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for (const auto& p : perms) {
+    for (int signs = 0; signs < 8; ++signs) {
+      Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+      for (int k = 0; k < 3; ++k) m(p[k], k) = (signs >> k) & 1 ? -1.0 : 1.0;
+      if (m.determinant() > 0) out.push_back(m);
+    }
+  }
+  return out;
+}
+
+// Half the object's extent along unit direction v (its support function), for a pose R.
+double halfExtentAlong(const ObjectShapeSpec& shape, const Eigen::Matrix3d& r,
+                       const Eigen::Vector3d& v) {
+  const Eigen::Vector3d local = r.transpose() * v;
+  const Eigen::Vector3d size = shape.size_mm;
+  switch (shape.shape) {
+    case ObjectShape::kBox:
+      return 0.5 * (std::abs(local.x()) * size.x() + std::abs(local.y()) * size.y() +
+                    std::abs(local.z()) * size.z());
+    case ObjectShape::kCylinder: {
+      const double radial = std::sqrt(local.x() * local.x() + local.y() * local.y());
+      return 0.5 * size.x() * radial + 0.5 * size.y() * std::abs(local.z());
+    }
+    case ObjectShape::kSphere:
+      return 0.5 * size.x();
+    case ObjectShape::kNone:
+      break;
+  }
+  return 0.0;
+}
+
+}  // namespace
+
+Status searchObjectPose(InitWorkspace& ws, RigidPose* pose) {
+  if (ws.object_model == nullptr || ws.object_model->empty() || ws.object_data == nullptr ||
+      ws.object_data->empty()) {
+    return Status();
+  }
+  *pose = initialObjectPose(*ws.object_model, *ws.object_data);
+  const PointCloudShape s = shapeOf(*ws.object_data);
+  if (!s.valid) return Status();
+  Eigen::Matrix3d axes = s.axes;
+  if (axes.determinant() < 0) axes.col(2) *= -1;
+  const Eigen::Vector3d view = s.centroid.normalized();
+  ScenePose candidate;
+  candidate.hand.translation = Eigen::Vector3d(0, 0, -1000);  // behind the camera: f_i = 0
+  double best = std::numeric_limits<double>::infinity();
+  for (const Eigen::Matrix3d& m : axisRotations()) {
+    candidate.object.rotation = axes * m;
+    // The data lie on the visible surface; the centre is the extent along the view behind it.
+    const double depth = halfExtentAlong(ws.object_model->shape(), candidate.object.rotation, view);
+    candidate.object.translation = s.centroid + depth * view;
+    HOTRACK_RETURN_IF_ERROR(computeVisibility(ws, candidate));
+    EnergyInputs in;
+    in.hand_model = ws.hand_model;
+    in.object_model = ws.object_model;
+    in.object_data = ws.object_data;
+    in.hand_visibility = ws.visibility->visibility().data();
+    in.object_visibility = ws.visibility->visibility().data() + kHandNumGaussians;
+    in.previous = in.before_previous = candidate;
+    double val = 0;
+    HOTRACK_RETURN_IF_ERROR(ws.val_energy->evaluate(in, candidate, &val, nullptr));
+    if (val < best) {
+      best = val;
+      *pose = candidate.object;
+    }
+  }
+  return Status();
+}
+
 Status computeVisibility(InitWorkspace& ws, const ScenePose& pose) {
   HOTRACK_RETURN_IF_ERROR(ws.hand_model->evaluate(pose.hand, ws.kinematics, false));
   ws.object_gaussians->clear();
@@ -117,6 +193,37 @@ Status evaluateHypothesis(InitWorkspace& ws, ScenePose* pose, Optimizer* optimiz
   return ws.val_energy->evaluate(in, *pose, val, nullptr);
 }
 
+// The hand frame from the part labels of the data: y from the palm's centroid toward the
+// fingers' (index … little), x toward the thumb (right hand) or away from it (left hand).
+bool labelledHandFrame(const DataMixture& data, HandSide side, Eigen::Matrix3d* frame) {
+  Eigen::Vector3d sum[3] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                            Eigen::Vector3d::Zero()};  // palm, thumb, fingers
+  double weight[3] = {0, 0, 0};
+  for (int i = 0; i < data.size(); ++i) {
+    const int label = data.label()[i];
+    int k = -1;
+    if (label == int(PartLabel::kPalm)) k = 0;
+    if (label == int(PartLabel::kThumb)) k = 1;
+    if (label >= int(PartLabel::kIndex) && label <= int(PartLabel::kLittle)) k = 2;
+    if (k < 0) continue;
+    const double w = data.sigma2()[i] * data.probability()[i];
+    sum[k] += w * Eigen::Vector3d(data.x()[i], data.y()[i], data.z()[i]);
+    weight[k] += w;
+  }
+  if (weight[0] <= 0 || weight[2] <= 0 || weight[1] <= 0) return false;
+  const Eigen::Vector3d palm = sum[0] / weight[0];
+  const Eigen::Vector3d y = (sum[2] / weight[2] - palm).normalized();
+  Eigen::Vector3d x = sum[1] / weight[1] - palm;
+  x -= x.dot(y) * y;
+  if (x.norm() < 1e-6 || !y.allFinite()) return false;
+  x.normalize();
+  if (side == HandSide::kLeft) x = -x;
+  frame->col(0) = x;
+  frame->col(1) = y;
+  frame->col(2) = x.cross(y);
+  return true;
+}
+
 }  // namespace
 
 Status initialiseScene(const InitOptions& options, InitWorkspace& ws,
@@ -139,16 +246,27 @@ Status initialiseScene(const InitOptions& options, InitWorkspace& ws,
     shapes[0].angles[std::size_t(abd)] = shapes[1].angles[std::size_t(abd)] = 0.0;
   }
   const Eigen::Vector3d view = hand.centroid.normalized();
-  int tried = 0;
-  for (int h = 0; h < 64 && tried < options.hypotheses; ++h) {
+  // With part labels the orientation is nearly known: the fingers lie away from the palm, the
+  // thumb to one side (+x of a right hand, −x of a left one). Tried first, with small turns.
+  std::vector<Eigen::Matrix3d> rotations;
+  Eigen::Matrix3d labelled;
+  if (labelledHandFrame(*ws.hand_data, ws.hand_model->side(), &labelled)) {
+    for (double spin : {0.0, 0.35, -0.35})
+      rotations.push_back(Eigen::AngleAxisd(spin, labelled.col(2)).toRotationMatrix() * labelled);
+  }
+  for (int h = 0; h < 64; ++h) {
     const int orientation = h % 4;
-    const int shape = (h / 4) % 2;
-    const double spin = (h / 8) * 0.5 * ((h / 8) % 2 ? 1.0 : -1.0);  // more hypotheses: turn
+    const double spin = (h / 4) * 0.5 * ((h / 4) % 2 ? 1.0 : -1.0);  // more hypotheses: turn
     const Eigen::Vector3d y_dir = (orientation & 1 ? -1.0 : 1.0) * hand.axes.col(0);
     // The palm faces the camera (z toward it) or away from it.
     const Eigen::Vector3d z_hint = (orientation & 2 ? 1.0 : -1.0) * view;
-    Eigen::Matrix3d r = frameFrom(y_dir, z_hint);
-    r = Eigen::AngleAxisd(spin, r.col(2)).toRotationMatrix() * r;
+    const Eigen::Matrix3d r = frameFrom(y_dir, z_hint);
+    rotations.push_back(Eigen::AngleAxisd(spin, r.col(2)).toRotationMatrix() * r);
+  }
+  int tried = 0;
+  for (int h = 0; tried < options.hypotheses && h < int(rotations.size()) * 2; ++h) {
+    const Eigen::Matrix3d& r = rotations[std::size_t(h / 2)];
+    const int shape = h % 2;
 
     ScenePose pose;
     pose.hand = shapes[std::size_t(shape)];

@@ -35,6 +35,12 @@ struct InitWorkspace {
 /// half-thickness along the viewing ray, longest axis along the data's principal axis.
 RigidPose initialObjectPose(const ObjectModel& object, const DataMixture& object_data);
 
+/// The object pose that explains the object data best, among the 24 axis orders and signs of
+/// the data's principal axes, each placed behind the visible surface by the object's extent
+/// along the view (value-only E_val with visibility at each candidate; the hand kept out of
+/// view). Falls back to initialObjectPose without object data.
+Status searchObjectPose(InitWorkspace& ws, RigidPose* pose);
+
 /// Runs the hypotheses and returns the best pose (the object's from initialObjectPose, or
 /// `object_pose` when there is no object data). Error only when the energies fail.
 Status initialiseScene(const InitOptions& options, InitWorkspace& ws,

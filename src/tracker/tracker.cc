@@ -73,6 +73,7 @@ struct Tracker::Impl {
   Status build();
   Status trackFrame(const RgbdFrameView& frame, TrackResult* result);
   void runProposal(int k);
+  void fillInitWorkspace(internal::InitWorkspace* ws, double self_overlap);
   void fillEnergies(Proposal& p);
   void fillResult(const ScenePose& pose, TrackResult* result);
 };
@@ -110,6 +111,24 @@ Status Tracker::Impl::build() {
     worker_job = [this] { runProposal(1); };
   }
   return Status();
+}
+
+void Tracker::Impl::fillInitWorkspace(internal::InitWorkspace* ws, double self_overlap) {
+  const bool has_object = !object_model.empty();
+  ws->hand_model = &hand_model;
+  ws->object_model = has_object ? &object_model : nullptr;
+  ws->hand_data = &input.handMixture();
+  ws->object_data = has_object ? &input.objectMixture() : nullptr;
+  ws->camera = options.camera;
+  ws->visibility_options = options.visibility;
+  ws->data_self_overlap = self_overlap;
+  ws->search_energy = init_search.get();
+  ws->val_energy = init_val.get();
+  ws->search = init_optimizer.get();
+  ws->refine = refine_optimizer.get();
+  ws->visibility = &visibility;
+  ws->kinematics = &kinematics;
+  ws->object_gaussians = &object_gaussians;
 }
 
 void Tracker::Impl::runProposal(int k) {
@@ -215,28 +234,16 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
 
   // Automatic initialisation from the frame alone.
   TrackStatus status = TrackStatus::kTracked;
+  internal::InitWorkspace ws;
   if (has_object && !object_initialised && !object_data.empty()) {
-    previous.object = internal::initialObjectPose(object_model, object_data);
+    fillInitWorkspace(&ws, self_overlap);
+    HOTRACK_RETURN_IF_ERROR(internal::searchObjectPose(ws, &previous.object));
     before_previous.object = previous.object;
     object_initialised = true;
   }
   if (!initialised) {
     t = Clock::now();
-    internal::InitWorkspace ws;
-    ws.hand_model = &hand_model;
-    ws.object_model = has_object ? &object_model : nullptr;
-    ws.hand_data = &hand_data;
-    ws.object_data = has_object ? &object_data : nullptr;
-    ws.camera = camera;
-    ws.visibility_options = options.visibility;
-    ws.data_self_overlap = self_overlap;
-    ws.search_energy = init_search.get();
-    ws.val_energy = init_val.get();
-    ws.search = init_optimizer.get();
-    ws.refine = refine_optimizer.get();
-    ws.visibility = &visibility;
-    ws.kinematics = &kinematics;
-    ws.object_gaussians = &object_gaussians;
+    fillInitWorkspace(&ws, self_overlap);
     ScenePose best;
     double best_val = 0;
     HOTRACK_RETURN_IF_ERROR(

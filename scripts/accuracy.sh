@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# The tracker's accuracy on the six generated benchmark sequences (issue 7 §6, paper §8):
+# generates them with sensor noise and hand sizes that differ from the model, tracks each from
+# scratch (automatic initialisation, oracle part labels from labels/), and evaluates: the
+# paper's Table 1 and the Fig. 4b plot per configuration, then an ablation table in the manner
+# of Fig. 6. Needs a build (scripts/build.sh).
+#
+#   bash scripts/accuracy.sh [OUT_DIR]          # default out/accuracy
+#   FRAMES=60 bash scripts/accuracy.sh          # the first 60 frames of each sequence only
+#   CONFIGS="full no-semantic" bash scripts/accuracy.sh
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+hotrack=${HOTRACK:-"${BUILD_DIR:-$root/build}/bin/hotrack"}
+out=${1:-"$root/out/accuracy"}
+frames=${FRAMES:-0}
+configs=${CONFIGS:-"full data-only no-semantic no-occlusion no-contact align-only label-only lbfgs from-truth"}
+
+flags_of() {
+  case "$1" in
+    full) echo "" ;;
+    data-only) echo "--data-only" ;;
+    no-semantic) echo "--no-semantic" ;;
+    no-occlusion) echo "--no-occlusion" ;;
+    no-contact) echo "--no-contact" ;;
+    align-only) echo "--proposals align" ;;
+    label-only) echo "--proposals label" ;;
+    lbfgs) echo "--optimizer lbfgs" ;;
+    from-truth) echo "--init-from-groundtruth" ;;  # tracking alone, without initialisation
+    *) echo "accuracy: unknown configuration $1" >&2; exit 2 ;;
+  esac
+}
+
+mkdir -p "$out"
+if [ ! -f "$out/sequences/Pinch/sequence.yaml" ] || [ "${REGENERATE:-0}" = 1 ]; then
+  "$hotrack" synth benchmark --out "$out/sequences" --frames "$frames"
+fi
+sequences=(Rigid Rotate Occlusion Grasp1 Grasp2 Pinch)
+summary="$out/ablation.txt"
+printf "%-14s %14s %14s %14s %10s %10s\n" configuration fingertips_mm object_mm combined_mm \
+  "<=30mm" median_ms > "$summary"
+for config in $configs; do
+  flags=$(flags_of "$config")
+  overlay=0
+  if [ "$config" = full ]; then overlay=10; fi
+  for s in "${sequences[@]}"; do
+    # shellcheck disable=SC2086
+    "$hotrack" track "$out/sequences/$s" --out "$out/$config/$s" --quiet \
+      --overlay-every "$overlay" $flags > /dev/null
+  done
+  echo "== $config =="
+  "$hotrack" eval "$out/sequences" "$out/$config" --json "$out/$config.json" \
+    --plot "$out/$config.png" | tee "$out/$config.txt"
+  /usr/bin/python3 - "$out/$config.json" "$out/$config" "$config" >> "$summary" <<'PY'
+import json, statistics, sys
+report = json.load(open(sys.argv[1]))
+ms = []
+for seq in ("Rigid", "Rotate", "Occlusion", "Grasp1", "Grasp2", "Pinch"):
+    ms.append(json.load(open(f"{sys.argv[2]}/{seq}/summary.json"))["median_ms"])
+def f(v):
+    return "n/a" if v is None else f"{v:.1f}"
+below = report["fraction_below_mm"]["30"]
+print(f"{sys.argv[3]:<14} {f(report['fingertips_mm']):>14} {f(report['object_mm']):>14} "
+      f"{f(report['combined_mm']):>14} {100 * (below or 0):>9.1f}% {statistics.median(ms):>10.2f}")
+PY
+done
+echo
+echo "== ablation (all frames of the six sequences; goal: combined <= 10 mm, >= 98 % under 30 mm) =="
+cat "$summary"
