@@ -156,6 +156,11 @@ struct HOTRACK_EXPORT EnergyOptions {
   /// tracker uses a smaller β (TrackerOptions). β = 1/w_d is the same as giving every data
   /// Gaussian the weight w_d instead of 1 (up to a constant factor).
   double self_overlap_weight = 1.0;
+  /// Divide E_a by the data's self-overlap ∫M_d² (EnergyInputs::data_self_overlap, when > 0),
+  /// making it dimensionless: 0 at a perfect fit, about 1 when model and data do not overlap.
+  /// The paper's weights (w_p 0.1, …) are relative to an E_a whose scale it does not state;
+  /// in mm³ they make the priors vanish beside E_a (≈ 10⁵). Default false (Eq. 5 as written).
+  bool normalise_alignment = false;
   /// ok, or an error naming the field ("energy.semantic_cutoff_mm = 0: must be > 0").
   Status validate() const;
 };

@@ -57,10 +57,14 @@ struct HOTRACK_EXPORT InitOptions {
   Status validate() const;
 };
 
-/// The energy options the tracker starts from: EnergyOptions with self_overlap_weight 0.3.
+/// The energy options the tracker starts from: EnergyOptions with E_a normalised by ∫M_d²
+/// and β = 0.3. Both are departures from Eq. 5 as written, chosen by measurement on the
+/// generated sequences (docs/accuracy.md): on their first 60 frames, automatically
+/// initialised, the combined error falls from 53 mm (Eq. 5 as written) to 20 mm.
 inline EnergyOptions trackerEnergyDefaults() {
   EnergyOptions o;
   o.self_overlap_weight = 0.3;
+  o.normalise_alignment = true;
   return o;
 }
 
@@ -74,9 +78,7 @@ struct HOTRACK_EXPORT TrackerOptions {
   InputOptions input;            ///< depth cut, object colours, quadtree (§3, §5)
   VisibilityOptions visibility;  ///< the occlusion map of f_i and f̂_i (§5, §7)
   EnergyWeights weights;         ///< w_p, w_t, w_s, w_c, w_o (§7)
-  /// r_max, precision, β. The tracker's β (energy.self_overlap_weight) defaults to 0.3, not
-  /// Eq. 5's 1: measured on the generated sequences (docs/accuracy.md), the automatically
-  /// initialised error drops from 57–105 mm to 36–69 mm combined; see EnergyOptions.
+  /// r_max, precision, β, normalisation: trackerEnergyDefaults().
   EnergyOptions energy = trackerEnergyDefaults();
   TouchOptions touch;            ///< δ_R of the contact set (§7)
   OptimizerOptions optimizer;    ///< per proposal; default 10 gradient-descent iterations (§6)

@@ -47,6 +47,8 @@ struct TrackCliOptions {
   bool data_only = false;
   bool quiet = false;
   bool init_from_truth = false;
+  bool normalise = false;
+  std::vector<std::string> weights;
 };
 
 int fail(const hotrack::Status& status) {
@@ -124,6 +126,26 @@ hotrack::Status applyFlags(const TrackCliOptions& o, hotrack::TrackerOptions* op
     return hotrack::invalidArgument("--threads " + std::to_string(o.threads) + ": must be 1 or 2");
   options->two_threads = o.threads == 2;
   if (o.self_overlap_weight >= 0) options->energy.self_overlap_weight = o.self_overlap_weight;
+  if (o.normalise) options->energy.normalise_alignment = true;
+  for (const std::string& w : o.weights) {
+    const auto eq = w.find('=');
+    double* target = nullptr;
+    const std::string key = w.substr(0, eq);
+    if (key == "limits") target = &options->weights.limits;
+    if (key == "temporal") target = &options->weights.temporal;
+    if (key == "semantic") target = &options->weights.semantic;
+    if (key == "contact") target = &options->weights.contact;
+    if (key == "occlusion") target = &options->weights.occlusion;
+    if (eq == std::string::npos || target == nullptr)
+      return hotrack::invalidArgument("--weight " + w +
+                                      ": must be NAME=VALUE with NAME limits, temporal, "
+                                      "semantic, contact or occlusion");
+    try {
+      *target = std::stod(w.substr(eq + 1));
+    } catch (const std::exception&) {
+      return hotrack::invalidArgument("--weight " + w + ": the value is not a number");
+    }
+  }
   if (o.no_semantic) options->weights.semantic = 0;
   if (o.no_occlusion) options->weights.occlusion = 0;
   if (o.no_contact) options->weights.contact = 0;
@@ -358,6 +380,11 @@ Command addTrackCommand(CLI::App& app) {
   sub->add_option("--self-overlap-weight", o->self_overlap_weight,
                   "β of E_a's model–model part, [0, 1]; default: the tracker's")
       ->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--weight", o->weights,
+                  "Set an energy weight, NAME=VALUE (limits, temporal, semantic, contact, "
+                  "occlusion); repeatable");
+  sub->add_flag("--normalise-alignment", o->normalise,
+                "Divide E_a by the data's self-overlap (EnergyOptions::normalise_alignment)");
   sub->add_flag("--no-semantic", o->no_semantic, "Ablation: w_s = 0");
   sub->add_flag("--no-occlusion", o->no_occlusion, "Ablation: w_o = 0");
   sub->add_flag("--no-contact", o->no_contact, "Ablation: w_c = 0");

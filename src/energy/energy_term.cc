@@ -65,6 +65,9 @@ AlignmentTerm::AlignmentTerm(const EnergyOptions& options) : options_(options) {
 
 double AlignmentTerm::accumulate(const PosedScene& scene, double weight,
                                  SceneGradient* gradient) {
+  const double data_overlap = scene.inputs().data_self_overlap;
+  const double scale = options_.normalise_alignment && data_overlap > 0 ? 1.0 / data_overlap : 1.0;
+  weight *= scale;
   Parts parts;
   parts.data = scene.inputs().data_self_overlap;
   for (int kind = 0; kind < 2; ++kind) {
@@ -108,7 +111,7 @@ double AlignmentTerm::accumulate(const PosedScene& scene, double weight,
     }
   }
   parts_ = parts;
-  return parts.data + options_.self_overlap_weight * parts.model - 2.0 * parts.cross;
+  return scale * (parts.data + options_.self_overlap_weight * parts.model - 2.0 * parts.cross);
 }
 
 double AlignmentTerm::objectSelfOverlap(const PosedScene& scene) {
