@@ -13,7 +13,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 hotrack=${HOTRACK:-"${BUILD_DIR:-$root/build}/bin/hotrack"}
 out=${1:-"$root/out/accuracy"}
 frames=${FRAMES:-0}
-configs=${CONFIGS:-"full data-only no-semantic no-occlusion no-contact align-only label-only lbfgs from-truth"}
+configs=${CONFIGS:-"full data-only no-semantic no-occlusion no-contact no-temporal align-only label-only raw-eq5 lbfgs from-truth"}
 
 flags_of() {
   case "$1" in
@@ -22,6 +22,8 @@ flags_of() {
     no-semantic) echo "--no-semantic" ;;
     no-occlusion) echo "--no-occlusion" ;;
     no-contact) echo "--no-contact" ;;
+    no-temporal) echo "--no-temporal" ;;
+    raw-eq5) echo "--raw-alignment" ;;  # E_a as Eq. 5 is written: mm³, β = 1
     align-only) echo "--proposals align" ;;
     label-only) echo "--proposals label" ;;
     lbfgs) echo "--optimizer lbfgs" ;;
@@ -66,3 +68,14 @@ done
 echo
 echo "== ablation (all frames of the six sequences; goal: combined <= 10 mm, >= 98 % under 30 mm) =="
 cat "$summary"
+if [ "${CHECK_GOAL:-0}" = 1 ] && [ -f "$out/full.json" ]; then
+  /usr/bin/python3 - "$out/full.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+combined, below = r["combined_mm"], r["fraction_below_mm"]["30"]
+ok = combined is not None and combined <= 10.0 and below is not None and below >= 0.98
+print(f"goal (combined <= 10 mm, >= 98 % under 30 mm): combined {combined:.1f} mm, "
+      f"{100 * below:.1f} % under 30 mm: {'met' if ok else 'NOT met'}")
+sys.exit(0 if ok else 1)
+PY
+fi

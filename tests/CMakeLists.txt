@@ -36,3 +36,13 @@ foreach(module core io eval model gmm segmentation sim energy optim classify tra
 endforeach()
 
 add_subdirectory(packaging)
+
+# The accuracy run on the six full-length generated sequences with every ablation
+# (scripts/accuracy.sh, docs/accuracy.md): minutes of work, so it carries the label "long" and
+# is left out of the default suite. With CHECK_GOAL=1 it fails unless the full tracker meets
+# the goal (combined <= 10 mm, >= 98 % of frames under 30 mm).
+add_test(NAME accuracy/six_sequences
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/accuracy.sh ${PROJECT_BINARY_DIR}/accuracy)
+set_tests_properties(accuracy/six_sequences PROPERTIES
+  LABELS "long;accuracy"
+  ENVIRONMENT "HOTRACK=$<TARGET_FILE:hotrack_cli>;CHECK_GOAL=1")

@@ -47,7 +47,7 @@ struct TrackCliOptions {
   bool data_only = false;
   bool quiet = false;
   bool init_from_truth = false;
-  bool normalise = false;
+  bool raw_alignment = false;
   std::vector<std::string> weights;
 };
 
@@ -125,8 +125,10 @@ hotrack::Status applyFlags(const TrackCliOptions& o, hotrack::TrackerOptions* op
   if (o.threads != 1 && o.threads != 2)
     return hotrack::invalidArgument("--threads " + std::to_string(o.threads) + ": must be 1 or 2");
   options->two_threads = o.threads == 2;
-  if (o.self_overlap_weight >= 0) options->energy.self_overlap_weight = o.self_overlap_weight;
-  if (o.normalise) options->energy.normalise_alignment = true;
+  if (o.raw_alignment) {
+    options->energy.normalise_alignment = false;
+    options->energy.self_overlap_weight = 1.0;
+  }
   for (const std::string& w : o.weights) {
     const auto eq = w.find('=');
     double* target = nullptr;
@@ -146,6 +148,7 @@ hotrack::Status applyFlags(const TrackCliOptions& o, hotrack::TrackerOptions* op
       return hotrack::invalidArgument("--weight " + w + ": the value is not a number");
     }
   }
+  if (o.self_overlap_weight >= 0) options->energy.self_overlap_weight = o.self_overlap_weight;
   if (o.no_semantic) options->weights.semantic = 0;
   if (o.no_occlusion) options->weights.occlusion = 0;
   if (o.no_contact) options->weights.contact = 0;
@@ -383,8 +386,8 @@ Command addTrackCommand(CLI::App& app) {
   sub->add_option("--weight", o->weights,
                   "Set an energy weight, NAME=VALUE (limits, temporal, semantic, contact, "
                   "occlusion); repeatable");
-  sub->add_flag("--normalise-alignment", o->normalise,
-                "Divide E_a by the data's self-overlap (EnergyOptions::normalise_alignment)");
+  sub->add_flag("--raw-alignment", o->raw_alignment,
+                "Ablation: E_a exactly as Eq. 5 (not normalised, β = 1) with the paper's weights");
   sub->add_flag("--no-semantic", o->no_semantic, "Ablation: w_s = 0");
   sub->add_flag("--no-occlusion", o->no_occlusion, "Ablation: w_o = 0");
   sub->add_flag("--no-contact", o->no_contact, "Ablation: w_c = 0");

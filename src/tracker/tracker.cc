@@ -235,14 +235,15 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
   // Automatic initialisation from the frame alone.
   TrackStatus status = TrackStatus::kTracked;
   internal::InitWorkspace ws;
+  t = Clock::now();
   if (has_object && !object_initialised && !object_data.empty()) {
     fillInitWorkspace(&ws, self_overlap);
     HOTRACK_RETURN_IF_ERROR(internal::searchObjectPose(ws, &previous.object));
     before_previous.object = previous.object;
     object_initialised = true;
+    result->ms.initialise = msSince(t);
   }
   if (!initialised) {
-    t = Clock::now();
     fillInitWorkspace(&ws, self_overlap);
     ScenePose best;
     double best_val = 0;

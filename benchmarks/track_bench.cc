@@ -1,0 +1,438 @@
+// Tracker::track() per frame on generated sequences (synth.h), with the time of each stage and
+// the accuracy beside it, so gradient descent and L-BFGS compare on accuracy per millisecond.
+// Goal (the issue): median at most 6 ms per frame with two threads (the paper: 25–30 Hz with a
+// GPU).
+//
+// Data. The first kFrames frames of Rotate and Grasp1 (box, colour, sensor noise) are written
+// once into a temporary directory with writeBenchmarkSequence (the oracle classifier reads its
+// labels/ from there) and read back into memory; the directory is removed at exit.
+//
+// BM_Track/<sequence>/<threads 1|2>/<optimizer gd|lbfgs>: one track() per iteration, cycling
+// through the frames, started with setPose at the ground truth of frame 0 (the extra columns
+// hand_* / object_*) and set there again, outside the timing, whenever the cycle wraps: no
+// initialisation in the steady state. Wall time (the two proposals run on two threads); the CPU
+// column is the whole process's, both threads. Counters:
+//   segment_ms … total_ms   median over the timed iterations of TrackResult::ms
+//   data_gaussians          median N_d = N_dh + N_do, the data mixtures' size (§5)
+//   caller_cpu_ms           median CPU time of the calling thread in track(): with two threads
+//                           the label proposal's share moves to the worker
+//   roi_kpixels             median size of the segmentation's region of interest, 1000 pixels
+//                           (the quadtree of the mixtures scans it)
+//   evaluations             median energy evaluations of both proposals together
+//   untracked               share of the timed frames whose status was not kTracked
+//   fingertip_mm, object_mm mean fingertip and object-corner error (evaluateFrame against
+//                           groundtruth.csv, visible points only, best box symmetry) over one
+//                           untimed pass through all the frames from the truth of frame 0, made
+//                           once per configuration: the accuracy does not depend on how many
+//                           iterations the timing ran.
+// BM_TrackInit/<sequence>: a frame with automatic initialisation (reset() before each frame,
+// outside the timing), two threads, gradient descent; counters initialise_ms, total_ms (medians)
+// and the errors of the initialised frames (those the timing ran over).
+//
+// After the run the binary prints `track-median-ms: X`, X = total_ms of BM_Track/Rotate/2/gd
+// (one line for scripts to read).
+#include <benchmark/benchmark.h>
+#include <stdlib.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "hotrack/eval.h"
+#include "hotrack/object_model.h"
+#include "hotrack/part_classifier.h"
+#include "hotrack/sequence.h"
+#include "hotrack/synth.h"
+#include "hotrack/tracker.h"
+
+namespace {
+
+using namespace hotrack;
+
+constexpr int kFrames = 60;
+constexpr BenchmarkSequence kSequences[] = {BenchmarkSequence::kRotate, BenchmarkSequence::kGrasp1};
+constexpr const char* kGoalName = "BM_Track/Rotate/2/gd";
+
+// ---- The frames, generated once ----
+
+// The temporary directory of the written sequences, removed at exit.
+struct TempRoot {
+  std::string path;
+  TempRoot() {
+    std::error_code ec;
+    std::string pattern = (std::filesystem::temp_directory_path(ec) / "hotrack_track_bench_XXXXXX");
+    if (ec) pattern = "/tmp/hotrack_track_bench_XXXXXX";
+    if (mkdtemp(pattern.data()) != nullptr) path = pattern;
+  }
+  ~TempRoot() {
+    std::error_code ec;
+    if (!path.empty()) std::filesystem::remove_all(path, ec);
+  }
+};
+
+TempRoot& tempRoot() {
+  static TempRoot root;
+  return root;
+}
+
+struct SequenceData {
+  Status status;  // not ok: the benchmarks of this sequence skip with its message
+  std::string name;
+  std::string dir;
+  SequenceInfo info;
+  std::vector<RgbdFrame> frames;
+  std::vector<AnnotatedPoints> truth;  // groundtruth.csv, one row per frame
+  ScenePose start;                     // the truth pose of frame 0
+};
+
+// The pose of a ground-truth row from its extra columns (synth.h).
+Status poseOfRow(const AnnotatedPoints& row, ScenePose* pose) {
+  if (row.extra.size() != benchmarkExtraColumns().size())
+    return invalidArgument("groundtruth.csv has no hand_* / object_* pose columns");
+  for (const auto& v : row.extra)
+    if (!v) return invalidArgument("frame " + std::to_string(row.frame) + ": empty pose cell");
+  std::array<double, kHandNumDofs> hand{};
+  for (int i = 0; i < kHandNumDofs; ++i) hand[std::size_t(i)] = *row.extra[std::size_t(i)];
+  pose->hand = HandPose::fromVector(hand);
+  const Eigen::Quaterniond q(*row.extra[26], *row.extra[27], *row.extra[28], *row.extra[29]);
+  pose->object =
+      RigidPose::fromQuaternion(q, Eigen::Vector3d(*row.extra[30], *row.extra[31], *row.extra[32]));
+  return Status();
+}
+
+Status loadSequence(BenchmarkSequence kind, SequenceData* data) {
+  data->name = benchmarkSequenceName(kind);
+  if (tempRoot().path.empty()) return ioError("cannot create a temporary directory");
+  data->dir = tempRoot().path + "/" + data->name;
+  BenchmarkOptions options;
+  options.frames = kFrames;
+  HOTRACK_RETURN_IF_ERROR(writeBenchmarkSequence(kind, data->dir, options));
+  auto source = ImageSequenceSource::open(data->dir);
+  if (!source) return source.status();
+  data->info = (*source)->info();
+  data->frames.resize(std::size_t((*source)->frameCount()));
+  for (std::size_t i = 0; i < data->frames.size(); ++i)
+    HOTRACK_RETURN_IF_ERROR((*source)->read(std::int64_t(i), &data->frames[i]));
+  auto truth = (*source)->readGroundTruth();
+  if (!truth) return truth.status();
+  if (truth->rows.size() != data->frames.size())
+    return Status(StatusCode::kInternal, data->dir + ": groundtruth.csv has " +
+                                             std::to_string(truth->rows.size()) + " rows for " +
+                                             std::to_string(data->frames.size()) + " frames");
+  data->truth = std::move(truth->rows);
+  return poseOfRow(data->truth.front(), &data->start);
+}
+
+const SequenceData& sequence(BenchmarkSequence kind) {
+  static std::map<BenchmarkSequence, SequenceData> cache;
+  auto it = cache.find(kind);
+  if (it == cache.end()) {
+    SequenceData data;
+    data.status = loadSequence(kind, &data);
+    if (!data.status.ok())
+      std::fprintf(stderr, "track_bench: %s\n", data.status.toString().c_str());
+    it = cache.emplace(kind, std::move(data)).first;
+  }
+  return it->second;
+}
+
+// ---- The tracker and its accuracy ----
+
+struct Config {
+  BenchmarkSequence kind = BenchmarkSequence::kRotate;
+  bool two_threads = true;
+  OptimizerKind optimizer = OptimizerKind::kGradientDescent;
+};
+
+// A tracker as `hotrack track` builds one for the sequence: its options, the box model and the
+// oracle part labels.
+Expected<std::unique_ptr<Tracker>> makeTracker(const SequenceData& data, const Config& config) {
+  TrackerOptions options = TrackerOptions::forSequence(data.info);
+  options.two_threads = config.two_threads;
+  options.optimizer.kind = config.optimizer;
+  auto tracker = Tracker::create(options);
+  if (!tracker) return tracker.status();
+  auto object = ObjectModel::fromShape(data.info.object);
+  if (!object) return object.status().withContext("object model");
+  (*tracker)->setObjectModel(*object);
+  auto oracle = OracleLabelClassifier::fromSequence(data.dir);
+  if (!oracle) return oracle.status();
+  (*tracker)->setPartClassifier(std::shared_ptr<PartClassifier>(std::move(*oracle)));
+  return tracker;
+}
+
+AnnotatedPoints estimateRow(const TrackResult& result, std::int64_t frame) {
+  AnnotatedPoints row;
+  row.frame = frame;
+  for (int f = 0; f < kNumFingertips; ++f) row.fingertips[f] = result.fingertips[std::size_t(f)];
+  if (result.has_object) row.corners = result.corners;
+  return row;
+}
+
+// Mean errors of estimate rows against the truth rows of the same frames, mm.
+struct Accuracy {
+  Status status;
+  double fingertip_mm = 0;
+  double object_mm = 0;
+};
+
+Accuracy score(const std::vector<AnnotatedPoints>& estimates, const SequenceData& data) {
+  Accuracy a;
+  double tips = 0, corners = 0;
+  int tip_n = 0, corner_n = 0;
+  for (const AnnotatedPoints& e : estimates) {
+    auto error = evaluateFrame(e, data.truth[std::size_t(e.frame)], data.info.object);
+    if (!error) {
+      a.status = error.status();
+      return a;
+    }
+    if (error->fingertips_mm) tips += *error->fingertips_mm, ++tip_n;
+    if (error->corners_mm) corners += *error->corners_mm, ++corner_n;
+  }
+  a.fingertip_mm = tip_n > 0 ? tips / tip_n : 0;
+  a.object_mm = corner_n > 0 ? corners / corner_n : 0;
+  return a;
+}
+
+// One untimed pass through every frame from the truth of frame 0, once per configuration.
+const Accuracy& passAccuracy(const std::string& key, const SequenceData& data, Tracker* tracker) {
+  static std::map<std::string, Accuracy> cache;
+  auto it = cache.find(key);
+  if (it != cache.end()) return it->second;
+  Accuracy a;
+  std::vector<AnnotatedPoints> estimates;
+  TrackResult result;
+  a.status = tracker->setPose(data.start);
+  for (std::size_t i = 0; a.status.ok() && i < data.frames.size(); ++i) {
+    a.status = tracker->track(data.frames[i].view(), &result);
+    estimates.push_back(estimateRow(result, std::int64_t(i)));
+  }
+  if (a.status.ok()) a = score(estimates, data);
+  return cache.emplace(key, a).first->second;
+}
+
+// The calling thread's CPU time, ms.
+double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+void setStageCounters(benchmark::State& state, const std::vector<StageTimes>& times) {
+  const std::pair<const char*, double StageTimes::*> stages[] = {
+      {"segment_ms", &StageTimes::segment},   {"classify_ms", &StageTimes::classify},
+      {"mixture_ms", &StageTimes::mixture},   {"visibility_ms", &StageTimes::visibility},
+      {"optimise_ms", &StageTimes::optimise}, {"total_ms", &StageTimes::total}};
+  for (const auto& [name, member] : stages) {
+    std::vector<double> v;
+    v.reserve(times.size());
+    for (const StageTimes& t : times) v.push_back(t.*member);
+    state.counters[name] = median(std::move(v));
+  }
+}
+
+std::string configKey(const Config& c) {
+  return std::string(benchmarkSequenceName(c.kind)) + "/" + (c.two_threads ? "2" : "1") + "/" +
+         (c.optimizer == OptimizerKind::kLbfgs ? "lbfgs" : "gd");
+}
+
+void BM_Track(benchmark::State& state, Config config) {
+  const SequenceData& data = sequence(config.kind);
+  if (!data.status.ok()) return state.SkipWithError(data.status.toString().c_str());
+  auto tracker = makeTracker(data, config);
+  if (!tracker) return state.SkipWithError(tracker.status().toString().c_str());
+  const Accuracy& accuracy = passAccuracy(configKey(config), data, tracker->get());
+  if (!accuracy.status.ok()) return state.SkipWithError(accuracy.status.toString().c_str());
+
+  std::vector<StageTimes> times;
+  times.reserve(std::size_t(std::min<benchmark::IterationCount>(state.max_iterations, 1 << 20)));
+  TrackResult result;
+  std::vector<double> data_gaussians, evaluations, caller_cpu, roi_kpixels;
+  roi_kpixels.reserve(times.capacity());
+  caller_cpu.reserve(times.capacity());
+  data_gaussians.reserve(times.capacity());
+  evaluations.reserve(times.capacity());
+  int untracked = 0;
+  Status status = (*tracker)->setPose(data.start);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    if (i == data.frames.size()) {
+      state.PauseTiming();
+      status = (*tracker)->setPose(data.start);
+      i = 0;
+      state.ResumeTiming();
+    }
+    const double cpu_start = threadCpuMs();
+    if (status.ok()) status = (*tracker)->track(data.frames[i].view(), &result);
+    caller_cpu.push_back(threadCpuMs() - cpu_start);
+    if (!status.ok()) break;
+    times.push_back(result.ms);
+    data_gaussians.push_back(result.hand_data_gaussians + result.object_data_gaussians);
+    evaluations.push_back(result.proposals[0].evaluations + result.proposals[1].evaluations);
+    const PixelRect& roi = (*tracker)->lastInput().segmented().roi();
+    roi_kpixels.push_back(1e-3 * double(roi.width) * double(roi.height));
+    if (result.status != TrackStatus::kTracked) ++untracked;
+    ++i;
+  }
+  if (!status.ok()) return state.SkipWithError(status.toString().c_str());
+  setStageCounters(state, times);
+  state.counters["data_gaussians"] = median(std::move(data_gaussians));
+  state.counters["caller_cpu_ms"] = median(std::move(caller_cpu));
+  state.counters["roi_kpixels"] = median(std::move(roi_kpixels));
+  state.counters["evaluations"] = median(std::move(evaluations));
+  state.counters["untracked"] = times.empty() ? 0.0 : double(untracked) / double(times.size());
+  state.counters["fingertip_mm"] = accuracy.fingertip_mm;
+  state.counters["object_mm"] = accuracy.object_mm;
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_TrackInit(benchmark::State& state, BenchmarkSequence kind) {
+  const SequenceData& data = sequence(kind);
+  if (!data.status.ok()) return state.SkipWithError(data.status.toString().c_str());
+  auto tracker = makeTracker(data, Config{kind, true, OptimizerKind::kGradientDescent});
+  if (!tracker) return state.SkipWithError(tracker.status().toString().c_str());
+
+  std::vector<double> init_ms, total_ms;
+  std::vector<AnnotatedPoints> estimates;
+  TrackResult result;
+  Status status;
+  int initialised = 0;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    (*tracker)->reset();
+    if (i == data.frames.size()) i = 0;
+    state.ResumeTiming();
+    status = (*tracker)->track(data.frames[i].view(), &result);
+    if (!status.ok()) break;
+    init_ms.push_back(result.ms.initialise);
+    total_ms.push_back(result.ms.total);
+    if (result.status == TrackStatus::kInitialised) {
+      ++initialised;
+      estimates.push_back(estimateRow(result, std::int64_t(i)));
+    }
+    ++i;
+  }
+  if (!status.ok()) return state.SkipWithError(status.toString().c_str());
+  const Accuracy accuracy = score(estimates, data);
+  if (!accuracy.status.ok()) return state.SkipWithError(accuracy.status.toString().c_str());
+  state.counters["initialise_ms"] = median(std::move(init_ms));
+  state.counters["total_ms"] = median(std::move(total_ms));
+  state.counters["initialised"] =
+      double(initialised) / double(std::max<std::int64_t>(1, state.iterations()));
+  state.counters["fingertip_mm"] = accuracy.fingertip_mm;
+  state.counters["object_mm"] = accuracy.object_mm;
+  state.SetItemsProcessed(state.iterations());
+}
+
+void registerAll() {
+  for (BenchmarkSequence kind : kSequences) {
+    for (bool two : {false, true}) {
+      for (OptimizerKind opt : {OptimizerKind::kGradientDescent, OptimizerKind::kLbfgs}) {
+        const Config config{kind, two, opt};
+        benchmark::RegisterBenchmark(("BM_Track/" + configKey(config)).c_str(), BM_Track, config)
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime()
+            ->MeasureProcessCPUTime();
+      }
+    }
+  }
+  for (BenchmarkSequence kind : kSequences) {
+    benchmark::RegisterBenchmark(
+        (std::string("BM_TrackInit/") + benchmarkSequenceName(kind)).c_str(), BM_TrackInit, kind)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->MeasureProcessCPUTime();
+  }
+}
+
+// ---- Reporting ----
+
+// Passes everything to the display reporter and keeps the total_ms counter of each benchmark.
+class CapturingReporter : public benchmark::BenchmarkReporter {
+ public:
+  explicit CapturingReporter(std::unique_ptr<benchmark::BenchmarkReporter> inner)
+      : inner_(std::move(inner)) {}
+  bool ReportContext(const Context& context) override { return inner_->ReportContext(context); }
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& run : runs) {
+      if (run.error_occurred) continue;
+      // With --benchmark_report_aggregates_only only the aggregates come here: use the median.
+      const bool aggregate = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
+      if (run.run_type != Run::RT_Iteration && !aggregate) continue;
+      const auto it = run.counters.find("total_ms");
+      if (it == run.counters.end()) continue;
+      (aggregate ? aggregate_ : iteration_)[run.run_name.function_name].push_back(it->second);
+    }
+    inner_->ReportRuns(runs);
+  }
+  void Finalize() override { inner_->Finalize(); }
+
+  // The median over repetitions of a benchmark's total_ms; < 0 when it did not run.
+  double totalMs(const std::string& name) const {
+    for (const auto* values : {&iteration_, &aggregate_}) {
+      const auto it = values->find(name);
+      if (it != values->end()) return median(it->second);
+    }
+    return -1.0;
+  }
+
+ private:
+  std::unique_ptr<benchmark::BenchmarkReporter> inner_;
+  std::map<std::string, std::vector<double>> iteration_;
+  std::map<std::string, std::vector<double>> aggregate_;
+};
+
+// The display format asked for (--benchmark_format, read before Initialize consumes it).
+std::unique_ptr<benchmark::BenchmarkReporter> displayReporter(int argc, char** argv) {
+  std::string format = "console";
+  bool color = isatty(STDOUT_FILENO) != 0;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.rfind("--benchmark_format=", 0) == 0) format = arg.substr(19);
+    if (arg == "--benchmark_color=false" || arg == "--benchmark_color=no") color = false;
+  }
+  if (format == "json") return std::make_unique<benchmark::JSONReporter>();
+  if (format != "console") {
+    std::fprintf(stderr,
+                 "track_bench: --benchmark_format=%s is not supported here, using console "
+                 "(--benchmark_out_format writes csv)\n",
+                 format.c_str());
+  }
+  return std::make_unique<benchmark::ConsoleReporter>(
+      color ? benchmark::ConsoleReporter::OO_ColorTabular : benchmark::ConsoleReporter::OO_Tabular);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CapturingReporter reporter(displayReporter(argc, argv));
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::AddCustomContext("frames_per_sequence", std::to_string(kFrames));
+  registerAll();
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+
+  const double ms = reporter.totalMs(kGoalName);
+  if (ms >= 0) {
+    std::printf("track-median-ms: %.3f\n", ms);
+  } else {
+    std::printf("track-median-ms: unavailable (filtered)\n");
+  }
+  return 0;
+}
