@@ -8,7 +8,8 @@ if(TARGET hotrack_cli)
     target_compile_definitions(cli_${_name} PRIVATE HOTRACK_CLI_PATH="$<TARGET_FILE:hotrack_cli>")
     add_dependencies(cli_${_name} hotrack_cli)
   endforeach()
-  # eval_test reads the JSON report.
+  # eval_test and track_test read JSON reports.
   find_package(nlohmann_json 3 REQUIRED)
   target_link_libraries(cli_eval_test PRIVATE nlohmann_json::nlohmann_json)
+  target_link_libraries(cli_track_test PRIVATE nlohmann_json::nlohmann_json)
 endif()

@@ -1,0 +1,505 @@
+// The Tracker facade's API: create() rejects each bad option with its name, reset(), the hand
+// and object models, setPose(), the part classifier, and a short accuracy smoke test on a
+// generated sequence (automatic initialisation, and tracking from the true first pose).
+#include <gtest/gtest.h>
+#include <hotrack/eval.h>
+#include <hotrack/part_classifier.h>
+#include <hotrack/sequence.h>
+#include <hotrack/synth.h>
+#include <hotrack/tracker.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "support/test_support.h"
+
+using namespace hotrack;
+
+namespace {
+
+// ---- A generated sequence, written once per process ----
+
+struct GeneratedSequence {
+  hotrack_test::TempDir dir;
+  SequenceInfo info;
+  std::vector<RgbdFrame> frames;
+  PointTable truth;
+
+  GeneratedSequence(BenchmarkSequence kind, int count)
+      : dir(std::string("tracker-") + benchmarkSequenceName(kind)) {
+    BenchmarkOptions options;
+    options.frames = count;
+    EXPECT_TRUE(writeBenchmarkSequence(kind, dir.path(), options).ok());
+    auto source = ImageSequenceSource::open(dir.path());
+    EXPECT_TRUE(source.ok()) << source.status().toString();
+    if (!source.ok()) return;
+    info = (*source)->info();
+    frames.resize(std::size_t(count));
+    for (int i = 0; i < count; ++i) EXPECT_TRUE((*source)->read(i, &frames[std::size_t(i)]).ok());
+    auto table = (*source)->readGroundTruth();
+    EXPECT_TRUE(table.ok());
+    if (table.ok()) truth = std::move(table).value();
+  }
+
+  // The true scene pose of frame i from the ground truth's extra columns (synth.h).
+  ScenePose truePose(int i) const {
+    const auto& extra = truth.rows[std::size_t(i)].extra;
+    std::array<double, kHandNumDofs> hand{};
+    for (int k = 0; k < kHandNumDofs; ++k) hand[std::size_t(k)] = extra[std::size_t(k)].value_or(0);
+    ScenePose pose;
+    pose.hand = HandPose::fromVector(hand);
+    const Eigen::Quaterniond q(*extra[26], *extra[27], *extra[28], *extra[29]);
+    pose.object = RigidPose::fromQuaternion(q, Eigen::Vector3d(*extra[30], *extra[31], *extra[32]));
+    return pose;
+  }
+};
+
+const GeneratedSequence& rotateSequence() {
+  static const GeneratedSequence sequence(BenchmarkSequence::kRotate, 30);
+  return sequence;
+}
+
+// A tracker for the sequence as `hotrack track` makes it: its camera, hand, object colours and
+// object model.
+std::unique_ptr<Tracker> trackerFor(const GeneratedSequence& s, TrackerOptions options) {
+  auto tracker = Tracker::create(options);
+  EXPECT_TRUE(tracker.ok()) << tracker.status().toString();
+  if (!tracker.ok()) return nullptr;
+  auto object = ObjectModel::fromShape(s.info.object);
+  EXPECT_TRUE(object.ok());
+  if (object.ok()) (*tracker)->setObjectModel(*object);
+  return std::move(tracker).value();
+}
+
+struct Errors {
+  double fingertips = 0, corners = 0, combined = 0;
+  int fingertip_frames = 0, corner_frames = 0, combined_frames = 0;
+  void add(const FrameError& e) {
+    if (e.fingertips_mm) fingertips += *e.fingertips_mm, ++fingertip_frames;
+    if (e.corners_mm) corners += *e.corners_mm, ++corner_frames;
+    if (e.combined_mm) combined += *e.combined_mm, ++combined_frames;
+  }
+  double meanFingertips() const { return fingertip_frames ? fingertips / fingertip_frames : 1e9; }
+  double meanCorners() const { return corner_frames ? corners / corner_frames : 1e9; }
+  double meanCombined() const { return combined_frames ? combined / combined_frames : 1e9; }
+};
+
+// The frame's error as the evaluation scores it (a frame without a tracked pose: no row).
+Expected<FrameError> frameError(const GeneratedSequence& s, int i, const TrackResult& r) {
+  AnnotatedPoints estimate;
+  estimate.frame = s.truth.rows[std::size_t(i)].frame;
+  for (int f = 0; f < kNumFingertips; ++f)
+    estimate.fingertips[std::size_t(f)] = r.fingertips[std::size_t(f)];
+  estimate.corners = r.corners;
+  return evaluateFrame(estimate, s.truth.rows[std::size_t(i)], s.info.object);
+}
+
+TrackerOptions goodOptions() {
+  TrackerOptions o;
+  o.camera = defaultSynthCamera();
+  return o;
+}
+
+// ---- create() ----
+
+TEST(TrackerCreate, GoodOptionsGiveATracker) {
+  auto tracker = Tracker::create(goodOptions());
+  ASSERT_TRUE(tracker.ok()) << tracker.status().toString();
+  EXPECT_NE(tracker->get(), nullptr);
+  EXPECT_EQ((*tracker)->options().camera.width, 320);
+  EXPECT_EQ((*tracker)->handModel().side(), HandSide::kRight);
+  EXPECT_TRUE((*tracker)->objectModel().empty());
+  TrackerOptions one_thread = goodOptions();
+  one_thread.two_threads = false;
+  one_thread.proposals = ProposalMode::kLabelOnly;
+  EXPECT_TRUE(Tracker::create(one_thread).ok());
+}
+
+TEST(TrackerCreate, TheDefaultCameraIsRejected) {
+  // TrackerOptions has no usable default camera: the user must give one.
+  auto tracker = Tracker::create(TrackerOptions());
+  ASSERT_FALSE(tracker.ok());
+  EXPECT_EQ(tracker.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(tracker.status().message().find("camera"), std::string::npos)
+      << tracker.status().message();
+}
+
+TEST(TrackerCreate, EachBadOptionIsAnErrorNamingIt) {
+  struct Case {
+    const char* name;  // must appear in the message
+    std::function<void(TrackerOptions&)> spoil;
+  };
+  const double nan = std::nan("");
+  const std::vector<Case> cases = {
+      {"camera.width", [](TrackerOptions& o) { o.camera.width = 0; }},
+      {"camera.fx", [&](TrackerOptions& o) { o.camera.fx = nan; }},
+      {"camera.cy", [](TrackerOptions& o) { o.camera.cy = -3; }},
+      {"tracker.hand_scale", [](TrackerOptions& o) { o.hand_scale = 0.1; }},
+      {"tracker.hand_scale", [&](TrackerOptions& o) { o.hand_scale = nan; }},
+      {"tracker.hand_side", [](TrackerOptions& o) { o.hand_side = static_cast<HandSide>(7); }},
+      {"tracker.label_preference", [](TrackerOptions& o) { o.label_preference = 0; }},
+      {"tracker.label_preference", [](TrackerOptions& o) { o.label_preference = 2.5; }},
+      {"tracker.lost_confidence", [](TrackerOptions& o) { o.lost_confidence = 1.5; }},
+      {"tracker.lost_confidence", [&](TrackerOptions& o) { o.lost_confidence = nan; }},
+      {"tracker.lost_frames", [](TrackerOptions& o) { o.lost_frames = 0; }},
+      {"tracker.proposals", [](TrackerOptions& o) { o.proposals = static_cast<ProposalMode>(9); }},
+      {"optimizer.iterations", [](TrackerOptions& o) { o.optimizer.iterations = 0; }},
+      {"init.hypotheses", [](TrackerOptions& o) { o.init.hypotheses = 0; }},
+      {"init.hypotheses", [](TrackerOptions& o) { o.init.hypotheses = 65; }},
+      {"init.iterations", [](TrackerOptions& o) { o.init.iterations = 0; }},
+      {"init.refine_iterations", [](TrackerOptions& o) { o.init.refine_iterations = -1; }},
+      {"init.min_hand_gaussians", [](TrackerOptions& o) { o.init.min_hand_gaussians = 0; }},
+      {"weights.semantic", [](TrackerOptions& o) { o.weights.semantic = -1; }},
+      {"weights.occlusion", [&](TrackerOptions& o) { o.weights.occlusion = nan; }},
+      {"energy.self_overlap_weight", [](TrackerOptions& o) { o.energy.self_overlap_weight = 2; }},
+      {"energy.semantic_cutoff_mm", [](TrackerOptions& o) { o.energy.semantic_cutoff_mm = 0; }},
+      {"touch.release_factor", [](TrackerOptions& o) { o.touch.release_factor = 1; }},
+      {"visibility.resolution_scale", [](TrackerOptions& o) { o.visibility.resolution_scale = 0; }},
+      {"depth.far_mm", [](TrackerOptions& o) { o.input.depth.far_mm = 10; }},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    TrackerOptions options = goodOptions();
+    c.spoil(options);
+    const Status v = options.validate();
+    EXPECT_FALSE(v.ok());
+    auto tracker = Tracker::create(options);
+    ASSERT_FALSE(tracker.ok());
+    EXPECT_EQ(tracker.status().code(), StatusCode::kInvalidArgument);
+    EXPECT_NE(tracker.status().message().find(c.name), std::string::npos)
+        << tracker.status().message();
+  }
+}
+
+TEST(TrackerCreate, StatusNames) {
+  EXPECT_STREQ(trackStatusName(TrackStatus::kTracked), "tracked");
+  EXPECT_STREQ(trackStatusName(TrackStatus::kInitialised), "initialised");
+  EXPECT_STREQ(trackStatusName(TrackStatus::kNoHand), "no_hand");
+  EXPECT_STREQ(trackStatusName(TrackStatus::kLost), "lost");
+}
+
+TEST(TrackerCreate, ForSequenceTakesTheCameraHandAndObjectColour) {
+  const GeneratedSequence& s = rotateSequence();
+  const TrackerOptions o = TrackerOptions::forSequence(s.info);
+  EXPECT_EQ(o.camera.width, s.info.camera.width);
+  EXPECT_EQ(o.camera.fx, s.info.camera.fx);
+  EXPECT_EQ(o.hand_side, s.info.hand_side);
+  EXPECT_EQ(o.hand_scale, s.info.hand_scale);
+  ASSERT_TRUE(s.info.has_hsv);
+  ASSERT_EQ(o.input.object.colors.size(), 1u);
+  EXPECT_EQ(o.input.object.colors[0].h_low, s.info.hsv_low[0]);
+  EXPECT_TRUE(o.validate().ok());
+}
+
+// ---- The models, the pose, reset, the classifier ----
+
+TEST(TrackerModels, SetHandModelChangesSideAndScale) {
+  auto tracker = Tracker::create(goodOptions());
+  ASSERT_TRUE(tracker.ok());
+  auto left = HandModel::defaultModel(HandSide::kLeft, 1.2);
+  ASSERT_TRUE(left.ok());
+  (*tracker)->setHandModel(*left);
+  EXPECT_EQ((*tracker)->handModel().side(), HandSide::kLeft);
+  EXPECT_DOUBLE_EQ((*tracker)->handModel().scale(), 1.2);
+  TrackerOptions o = goodOptions();
+  o.hand_side = HandSide::kLeft;
+  o.hand_scale = 0.8;
+  auto small_left = Tracker::create(o);
+  ASSERT_TRUE(small_left.ok());
+  EXPECT_EQ((*small_left)->handModel().side(), HandSide::kLeft);
+  EXPECT_DOUBLE_EQ((*small_left)->handModel().scale(), 0.8);
+}
+
+TEST(TrackerModels, TheHandModelMovesTheReportedKeypoints) {
+  // The same pose (set from the truth) reported through a hand twice as large: fingertips lie
+  // farther from the wrist.
+  const GeneratedSequence& s = rotateSequence();
+  TrackerOptions options = TrackerOptions::forSequence(s.info);
+  options.optimizer.iterations = 1;
+  std::unique_ptr<Tracker> tracker = trackerFor(s, options);
+  ASSERT_NE(tracker, nullptr);
+  auto spread = [&](double scale) {
+    auto model = HandModel::defaultModel(s.info.hand_side, scale);
+    EXPECT_TRUE(model.ok());
+    tracker->setHandModel(*model);
+    EXPECT_TRUE(tracker->setPose(s.truePose(0)).ok());
+    TrackResult r;
+    EXPECT_TRUE(tracker->track(s.frames[0].view(), &r).ok());
+    EXPECT_EQ(r.status, TrackStatus::kTracked);
+    return (r.fingertips[2] - r.keypoints[0]).norm();
+  };
+  const double normal = spread(1.0), large = spread(2.0);
+  std::printf("wrist to middle tip: scale 1 %.1f mm, scale 2 %.1f mm\n", normal, large);
+  EXPECT_GT(large, 1.5 * normal);
+}
+
+TEST(TrackerModels, AnEmptyObjectModelTracksTheHandOnly) {
+  const GeneratedSequence& s = rotateSequence();
+  std::unique_ptr<Tracker> tracker = trackerFor(s, TrackerOptions::forSequence(s.info));
+  ASSERT_NE(tracker, nullptr);
+  EXPECT_FALSE(tracker->objectModel().empty());
+  TrackResult r;
+  ASSERT_TRUE(tracker->track(s.frames[0].view(), &r).ok());
+  EXPECT_EQ(r.status, TrackStatus::kInitialised);
+  EXPECT_TRUE(r.has_object);
+  EXPECT_TRUE(r.corners[0].has_value());
+
+  tracker->setObjectModel(ObjectModel());
+  EXPECT_TRUE(tracker->objectModel().empty());
+  ASSERT_TRUE(tracker->track(s.frames[1].view(), &r).ok());
+  // setObjectModel resets: the frame initialises again, without an object.
+  EXPECT_EQ(r.status, TrackStatus::kInitialised);
+  EXPECT_FALSE(r.has_object);
+  for (const auto& c : r.corners) EXPECT_FALSE(c.has_value());
+  EXPECT_EQ(r.touches, 0);
+}
+
+TEST(TrackerModels, SetPoseRejectsANonFinitePoseAndTracksFromAGoodOne) {
+  const GeneratedSequence& s = rotateSequence();
+  std::unique_ptr<Tracker> tracker = trackerFor(s, TrackerOptions::forSequence(s.info));
+  ASSERT_NE(tracker, nullptr);
+  ScenePose bad = s.truePose(0);
+  bad.hand.translation.x() = std::nan("");
+  Status st = tracker->setPose(bad);
+  EXPECT_EQ(st.code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(st.message().find("pose"), std::string::npos) << st.message();
+  bad = s.truePose(0);
+  bad.object.translation.z() = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(tracker->setPose(bad).ok());
+  bad = s.truePose(0);
+  bad.hand.angles[3] = std::nan("");
+  EXPECT_FALSE(tracker->setPose(bad).ok());
+
+  // The rejected poses left the tracker as it was: the first frame initialises by itself.
+  TrackResult r;
+  ASSERT_TRUE(tracker->track(s.frames[0].view(), &r).ok());
+  EXPECT_EQ(r.status, TrackStatus::kInitialised);
+
+  ASSERT_TRUE(tracker->setPose(s.truePose(1)).ok());
+  ASSERT_TRUE(tracker->track(s.frames[1].view(), &r).ok());
+  EXPECT_EQ(r.status, TrackStatus::kTracked);
+  EXPECT_EQ(r.frame_index, s.frames[1].index);
+  auto e = frameError(s, 1, r);
+  ASSERT_TRUE(e.ok());
+  ASSERT_TRUE(e->combined_mm.has_value());
+  std::printf("one frame tracked from the true pose: combined %.2f mm\n", *e->combined_mm);
+  EXPECT_LT(*e->combined_mm, 15.0);
+}
+
+TEST(TrackerModels, ResetMakesTheNextFrameInitialise) {
+  const GeneratedSequence& s = rotateSequence();
+  std::unique_ptr<Tracker> tracker = trackerFor(s, TrackerOptions::forSequence(s.info));
+  ASSERT_NE(tracker, nullptr);
+  TrackResult r;
+  ASSERT_TRUE(tracker->track(s.frames[0].view(), &r).ok());
+  EXPECT_EQ(r.status, TrackStatus::kInitialised);
+  ASSERT_TRUE(tracker->track(s.frames[1].view(), &r).ok());
+  EXPECT_TRUE(r.status == TrackStatus::kTracked || r.status == TrackStatus::kLost)
+      << trackStatusName(r.status);
+  EXPECT_EQ(r.ms.initialise, 0.0);
+  tracker->reset();
+  ASSERT_TRUE(tracker->track(s.frames[2].view(), &r).ok());
+  EXPECT_EQ(r.status, TrackStatus::kInitialised);
+  EXPECT_GT(r.ms.initialise, 0.0);
+
+  // reset() after setPose() forgets the pose too.
+  ASSERT_TRUE(tracker->setPose(s.truePose(3)).ok());
+  tracker->reset();
+  ASSERT_TRUE(tracker->track(s.frames[3].view(), &r).ok());
+  EXPECT_EQ(r.status, TrackStatus::kInitialised);
+}
+
+TEST(TrackerModels, TheOracleClassifierFeedsTheSemanticTerm) {
+  const GeneratedSequence& s = rotateSequence();
+  std::unique_ptr<Tracker> tracker = trackerFor(s, TrackerOptions::forSequence(s.info));
+  ASSERT_NE(tracker, nullptr);
+  auto run = [&] {
+    EXPECT_TRUE(tracker->setPose(s.truePose(4)).ok());
+    TrackResult r;
+    EXPECT_TRUE(tracker->track(s.frames[4].view(), &r).ok());
+    EXPECT_EQ(r.status, TrackStatus::kTracked);
+    return r;
+  };
+  const TrackResult without = run();
+  auto oracle = OracleLabelClassifier::fromSequence(s.dir.path());
+  ASSERT_TRUE(oracle.ok()) << oracle.status().toString();
+  tracker->setPartClassifier(std::shared_ptr<PartClassifier>(std::move(oracle).value()));
+  const TrackResult with = run();
+  std::printf("E_s of proposal 1: without labels %.4g, with the oracle %.4g; classify %.2f ms\n",
+              without.proposals[1].semantic, with.proposals[1].semantic, with.ms.classify);
+  EXPECT_EQ(without.ms.classify, 0.0);
+  EXPECT_GT(with.ms.classify, 0.0);
+  EXPECT_NE(with.proposals[1].semantic, 0.0);
+  EXPECT_NE(with.proposals[1].semantic, without.proposals[1].semantic);
+  // Arm and background pixels are dropped by the labels: fewer hand Gaussians.
+  EXPECT_LE(with.hand_data_gaussians, without.hand_data_gaussians);
+
+  tracker->setPartClassifier(nullptr);
+  const TrackResult again = run();
+  EXPECT_EQ(again.ms.classify, 0.0);
+  EXPECT_DOUBLE_EQ(again.proposals[1].semantic, without.proposals[1].semantic);
+}
+
+TEST(TrackerModels, AClassifierErrorIsReportedAndTheTrackerStaysUsable) {
+  // The oracle of a 30-frame sequence has no labels for frame 1000.
+  const GeneratedSequence& s = rotateSequence();
+  std::unique_ptr<Tracker> tracker = trackerFor(s, TrackerOptions::forSequence(s.info));
+  ASSERT_NE(tracker, nullptr);
+  auto oracle = OracleLabelClassifier::fromSequence(s.dir.path());
+  ASSERT_TRUE(oracle.ok());
+  tracker->setPartClassifier(std::shared_ptr<PartClassifier>(std::move(oracle).value()));
+  RgbdFrameView view = s.frames[0].view();
+  view.index = 1000;
+  TrackResult r;
+  const Status st = tracker->track(view, &r);
+  EXPECT_FALSE(st.ok());
+  EXPECT_NE(st.message().find("classifier"), std::string::npos) << st.message();
+  EXPECT_EQ(r.status, TrackStatus::kNoHand);
+  ASSERT_TRUE(tracker->track(s.frames[0].view(), &r).ok());
+  EXPECT_EQ(r.status, TrackStatus::kInitialised);
+}
+
+// ---- Results ----
+
+TEST(TrackerResult, IsFilledConsistently) {
+  const GeneratedSequence& s = rotateSequence();
+  std::unique_ptr<Tracker> tracker = trackerFor(s, TrackerOptions::forSequence(s.info));
+  ASSERT_NE(tracker, nullptr);
+  TrackResult r;
+  for (int i = 0; i < 3; ++i) {
+    ASSERT_TRUE(tracker->track(s.frames[std::size_t(i)].view(), &r).ok());
+    EXPECT_EQ(r.frame_index, i);
+    const auto params = r.hand.toVector();
+    for (int k = 0; k < kHandNumDofs; ++k)
+      EXPECT_DOUBLE_EQ(r.hand_params[std::size_t(k)], params[std::size_t(k)]);
+    for (const auto& p : r.keypoints) EXPECT_TRUE(p.allFinite());
+    for (const auto& p : r.fingertips) EXPECT_TRUE(p.allFinite());
+    EXPECT_GE(r.confidence, 0.0);
+    EXPECT_LE(r.confidence, 1.0);
+    EXPECT_GT(r.hand_data_gaussians, 0);
+    EXPECT_GT(r.object_data_gaussians, 0);
+    EXPECT_TRUE(r.chosen_proposal == 0 || r.chosen_proposal == 1);
+    EXPECT_GT(r.proposals[0].evaluations, 0);
+    EXPECT_GT(r.proposals[1].evaluations, 0);
+    EXPECT_GT(r.ms.total, 0.0);
+    EXPECT_GE(r.ms.total, r.ms.optimise);
+    // Eq. (2) with λ: the label proposal wins exactly when E_val(X1) < λ E_val(X0).
+    const bool label_wins =
+        r.proposals[1].val < tracker->options().label_preference * r.proposals[0].val;
+    EXPECT_EQ(r.chosen_proposal, label_wins ? 1 : 0);
+  }
+  TrackerOptions align_only = TrackerOptions::forSequence(s.info);
+  align_only.proposals = ProposalMode::kAlignOnly;
+  tracker = trackerFor(s, align_only);
+  ASSERT_NE(tracker, nullptr);
+  ASSERT_TRUE(tracker->track(s.frames[0].view(), &r).ok());
+  EXPECT_EQ(r.chosen_proposal, 0);
+  EXPECT_EQ(r.proposals[1].evaluations, 0);
+  TrackerOptions label_only = TrackerOptions::forSequence(s.info);
+  label_only.proposals = ProposalMode::kLabelOnly;
+  tracker = trackerFor(s, label_only);
+  ASSERT_NE(tracker, nullptr);
+  ASSERT_TRUE(tracker->track(s.frames[0].view(), &r).ok());
+  EXPECT_EQ(r.chosen_proposal, 1);
+  EXPECT_EQ(r.proposals[0].evaluations, 0);
+}
+
+TEST(TrackerResult, LostConfidenceAndLostFramesDecideTheLoss) {
+  // lost_confidence 1: every frame is poorly explained (the cosine is below 1), so after
+  // lost_frames of them the frame is "lost" and the next re-initialises. 0: never lost.
+  const GeneratedSequence& s = rotateSequence();
+  auto statuses = [&](double confidence, int frames) {
+    TrackerOptions options = TrackerOptions::forSequence(s.info);
+    options.lost_confidence = confidence;
+    options.lost_frames = frames;
+    std::unique_ptr<Tracker> tracker = trackerFor(s, options);
+    std::string out;
+    if (tracker == nullptr) return out;
+    TrackResult r;
+    for (int i = 0; i < 6; ++i) {
+      EXPECT_TRUE(tracker->track(s.frames[std::size_t(i)].view(), &r).ok());
+      out += std::string(trackStatusName(r.status)) + " ";
+    }
+    return out;
+  };
+  EXPECT_EQ(statuses(1.0, 3), "initialised tracked lost initialised tracked lost ");
+  EXPECT_EQ(statuses(0.0, 1), "initialised tracked tracked tracked tracked tracked ");
+}
+
+// ---- Accuracy smoke test ----
+
+Errors trackAll(const GeneratedSequence& s, Tracker& tracker, int frames,
+                std::vector<TrackStatus>* statuses = nullptr) {
+  Errors errors;
+  TrackResult r;
+  for (int i = 0; i < frames; ++i) {
+    EXPECT_TRUE(tracker.track(s.frames[std::size_t(i)].view(), &r).ok());
+    if (statuses) statuses->push_back(r.status);
+    if (r.status == TrackStatus::kNoHand) continue;
+    auto e = frameError(s, i, r);
+    EXPECT_TRUE(e.ok());
+    if (e.ok()) errors.add(*e);
+  }
+  return errors;
+}
+
+TEST(TrackerAccuracy, AutomaticallyInitialisedWithTheOracle) {
+  const GeneratedSequence& s = rotateSequence();
+  std::unique_ptr<Tracker> tracker = trackerFor(s, TrackerOptions::forSequence(s.info));
+  ASSERT_NE(tracker, nullptr);
+  auto oracle = OracleLabelClassifier::fromSequence(s.dir.path());
+  ASSERT_TRUE(oracle.ok());
+  tracker->setPartClassifier(std::shared_ptr<PartClassifier>(std::move(oracle).value()));
+  std::vector<TrackStatus> statuses;
+  const Errors e = trackAll(s, *tracker, 30, &statuses);
+  int initialised = 0;
+  for (TrackStatus st : statuses) initialised += st == TrackStatus::kInitialised;
+  std::printf(
+      "Rotate, 30 frames, automatic initialisation, oracle labels: fingertips %.1f mm, object "
+      "%.1f mm, combined %.1f mm (%d frames scored, %d initialisations)\n",
+      e.meanFingertips(), e.meanCorners(), e.meanCombined(), e.combined_frames, initialised);
+  EXPECT_EQ(statuses.front(), TrackStatus::kInitialised);
+  EXPECT_EQ(e.combined_frames, 30);
+  // Measured 12.8 mm (at a46c576); the bound leaves room for changes to the initialisation.
+  EXPECT_LT(e.meanCombined(), 50.0);
+}
+
+TEST(TrackerAccuracy, FromTheTruePoseOfTheFirstFrame) {
+  const GeneratedSequence& s = rotateSequence();
+  std::vector<double> combined;
+  for (bool two_threads : {true, false}) {
+    SCOPED_TRACE(two_threads ? "two threads" : "one thread");
+    TrackerOptions options = TrackerOptions::forSequence(s.info);
+    options.two_threads = two_threads;
+    std::unique_ptr<Tracker> tracker = trackerFor(s, options);
+    ASSERT_NE(tracker, nullptr);
+    auto oracle = OracleLabelClassifier::fromSequence(s.dir.path());
+    ASSERT_TRUE(oracle.ok());
+    tracker->setPartClassifier(std::shared_ptr<PartClassifier>(std::move(oracle).value()));
+    ASSERT_TRUE(tracker->setPose(s.truePose(0)).ok());
+    std::vector<TrackStatus> statuses;
+    const Errors e = trackAll(s, *tracker, 30, &statuses);
+    int tracked = 0;
+    for (TrackStatus st : statuses) tracked += st == TrackStatus::kTracked;
+    std::printf(
+        "Rotate, 30 frames from the true first pose (%s): fingertips %.2f mm, object %.2f mm, "
+        "combined %.2f mm; %d of 30 frames 'tracked'\n",
+        two_threads ? "two threads" : "one thread", e.meanFingertips(), e.meanCorners(),
+        e.meanCombined(), tracked);
+    EXPECT_EQ(tracked, 30);
+    EXPECT_EQ(e.combined_frames, 30);
+    EXPECT_LT(e.meanCombined(), 15.0);
+    combined.push_back(e.meanCombined());
+  }
+  // The worker thread computes exactly what the calling thread would.
+  ASSERT_EQ(combined.size(), 2u);
+  EXPECT_EQ(combined[0], combined[1]);
+}
+
+}  // namespace
