@@ -1,4 +1,5 @@
 // ScenePose, EnergyInputs and the options of the energy terms: construction and validation.
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -116,7 +117,9 @@ double dataSelfOverlap(const DataMixture* hand_data, const DataMixture* object_d
   for (const DataMixture* m : {hand_data, object_data}) {
     const internal::GaussianArrays a = internal::dataArrays(m);
     if (a.count == 0) continue;
-    row_values.resize(std::size_t(a.count));
+    // Grown in large steps, so a hand that comes closer does not reallocate every frame.
+    if (row_values.size() < std::size_t(a.count))
+      row_values.resize(std::max<std::size_t>({std::size_t(a.count), 2 * row_values.size(), 4096}));
     internal::overlapRows(a, a, row_values.data(), nullptr);
     for (int i = 0; i < a.count; ++i) total += double(a.weight[i]) * row_values[std::size_t(i)];
   }

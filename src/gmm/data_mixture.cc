@@ -126,8 +126,9 @@ Status buildDataMixture(const DepthMmView& depth, const PixelRect& roi,
                            std::to_string(roi.y) + ", " + sizeText(roi.width, roi.height) +
                            ") is not inside the " + sizeText(depth.width, depth.height) +
                            " depth map");
-  // A leaf holds at least one valid pixel of the roi, so the roi's area bounds the leaf count.
-  mixture->reserve(roi.area());
+  // A leaf holds at least one valid pixel, so the image's area bounds the leaf count. Reserving
+  // for the whole image (not the roi) means a moving hand never makes a later frame allocate.
+  mixture->reserve(depth.width * depth.height);
   internal::appendQuadtreeLeaves(depth, roi, camera, options, histograms, default_label, mixture);
   mixture->finish();
   return Status();

@@ -225,6 +225,8 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
     initialised = false;
     poor_frames = 0;
     fillResult(previous, result);
+    // The object is searched for again too: it may have moved while the hand was away.
+    object_initialised = false;
     result->confidence = 0;
     result->ms.total = msSince(start);
     return Status();
@@ -329,6 +331,7 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
   previous = best;
   result->status = status;
   fillResult(best, result);
+  if (status == TrackStatus::kLost) object_initialised = false;  // re-initialise it as well
   result->ms.total = msSince(start);
   return Status();
 }

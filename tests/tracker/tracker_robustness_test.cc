@@ -344,11 +344,11 @@ struct SlidingRun {
       statuses.push_back(r.status);
       fingertips_mm.push_back(error->fingertips_mm.value_or(1e9));
       object_mm.push_back(error->corners_mm.value_or(1e9));
-      std::printf(
+      std::printf(  // -1: not reported
           "  frame %2zu shift %4.0f mm: %-11s fingertips %3.0f mm (the pose before "
           "leaving: %3.0f), object %3.0f mm\n",
           i, shifts[i], trackStatusName(r.status), fingertips_mm.back(),
-          stale->fingertips_mm.value_or(-1), object_mm.back());
+          stale->fingertips_mm.value_or(-1), error->corners_mm.value_or(-1));
     }
   }
 
@@ -377,16 +377,10 @@ TEST(TrackerRecovery, TheHandSlidingOutOfTheImageAndBackFromTheOtherSide) {
   EXPECT_LT(found, 10);
 }
 
-// BUG: the object is not placed again when the hand comes back. Tracker::Impl::trackFrame
-// (src/tracker/tracker.cc, "if (has_object && !object_initialised && ...)") searches the
-// object pose from the object data only while object_initialised is false, and only reset()
-// clears it: a "no hand" frame and a loss (kLost) clear `initialised` but not
-// `object_initialised`, so the re-initialisation keeps the object where it was last seen.
-// Measured: the object error stays at 230–320 mm for every frame after the return (the hand
-// is found at ~60 mm). Fix: set object_initialised = false where `initialised` is cleared
-// for a frame without a hand (or when the object data are far from the object model's last
-// pose), so that searchObjectPose runs again with the hand's initialisation.
-TEST(TrackerRecovery, DISABLED_TheObjectIsFoundAgainAfterItLeftTheView) {
+// The object is searched for again when the hand comes back: a "no hand" frame and a loss
+// clear the object's initialisation too (once they did not, and the object stayed 230–320 mm
+// off where it was last seen).
+TEST(TrackerRecovery, TheObjectIsFoundAgainAfterItLeftTheView) {
   SlidingRun run;
   run.run();
   if (HasFatalFailure()) return;

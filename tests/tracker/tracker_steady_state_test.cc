@@ -6,7 +6,7 @@
 // region of interest. Its buffers grow with the data (DataMixture::reserve by 1.5× of the
 // region of interest, dataSelfOverlap's scratch to the hand data's count), so the first pass
 // over a moving hand still allocates whenever the region of interest is larger than before;
-// the DISABLED_ test below counts those (24–26 in frames 6–15 of the first pass).
+// AfterSixFramesDoesNotAllocate checks the strict reading (frames 6–15 of the first pass).
 #include <gtest/gtest.h>
 #include <hotrack/sequence.h>
 #include <hotrack/synth.h>
@@ -219,15 +219,10 @@ TEST(TrackerSteadyState, DefaultMorphologyAllocatesOnlyInsideOpenCv) {
   EXPECT_LE(n, 10 * 60);
 }
 
-// The strict reading: after only 6 frames of the first pass. Fails (24–26 allocations in the
-// 10 frames, found with backtraces): DataMixture::reserve (src/gmm/data_mixture.cc:53, called
-// by buildDataMixture with roi.area()) reallocates its 12 arrays, for the hand and for the
-// object mixture, when the region of interest outgrows its capacity; dataSelfOverlap
-// (src/energy/energy_inputs.cc:112, a thread_local std::vector resized to the data count)
-// grows by exactly what is needed, twice. Fix: reserve the mixtures for the whole image
-// (camera width × height) on the first frame, and reserve the self-overlap scratch likewise,
-// so that no later frame of that size can outgrow them.
-TEST(TrackerSteadyState, DISABLED_AfterSixFramesDoesNotAllocate) {
+// The strict reading: after only 6 frames of the first pass. The mixtures are reserved for the
+// whole image and the self-overlap scratch grows in large steps, so this holds (it once counted
+// 24–26 allocations in these 10 frames).
+TEST(TrackerSteadyState, AfterSixFramesDoesNotAllocate) {
   Config c{"after 6 frames of the first pass"};
   c.warm_passes = 0;
   std::string statuses;
