@@ -94,6 +94,12 @@ struct HOTRACK_EXPORT OptimizerOptions {
   /// energy's precision), mm of point motion; [0, initial_step_mm], default 0.01; 0 never stops
   /// early.
   double min_step_mm = 0.01;
+  /// Gradient descent: the hand's and the object's parts of each step are each h mm long
+  /// (true), rather than h mm for the whole 32-vector (false, the paper's plain descent). The
+  /// two are nearly independent (only E_c couples them) but their gradients can differ by
+  /// orders of magnitude. Default false: on the generated sequences' first 60 frames it
+  /// measured 23.4 mm combined against 20.2 mm without (scripts/accuracy.sh, FRAMES=60).
+  bool block_steps = false;
   /// L-BFGS: curvature pairs kept; 1 to 64, default 5.
   int lbfgs_memory = 5;
   /// L-BFGS: the Armijo constant c₁ of the sufficient-decrease test E(x + t·d) <= E(x) +

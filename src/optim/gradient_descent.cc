@@ -9,6 +9,7 @@
 // The energy and gradient are evaluated together at every trial, so an accepted trial already
 // has the gradient of the next step: one evaluation per iteration.
 #include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "hotrack/optimizer.h"
@@ -50,6 +51,16 @@ class GradientDescent final : public Optimizer {
         break;
       }
       for (std::size_t i = 0; i < delta.size(); ++i) delta[i] = -step / length * dir[i];
+      if (o.block_steps) {
+        // Each block's length in the metric: sqrt(Σ g_i dir_i) over its parameters.
+        double block[2] = {0, 0};
+        for (std::size_t i = 0; i < delta.size(); ++i)
+          block[i < std::size_t(kHandNumDofs) ? 0 : 1] += g[i] * dir[i];
+        for (std::size_t i = 0; i < delta.size(); ++i) {
+          const double b = block[i < std::size_t(kHandNumDofs) ? 0 : 1];
+          delta[i] = b > 0 ? -step / std::sqrt(b) * dir[i] : 0.0;
+        }
+      }
       ScenePose trial = current;
       status = trial.applyIncrement(delta.data());
       if (!status.ok()) break;
