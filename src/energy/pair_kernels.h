@@ -26,6 +26,11 @@ struct GaussianArrays {
   const float* weight = nullptr;  ///< w
   const std::uint8_t* label = nullptr;
   const float* probability = nullptr;
+  /// Optional double-precision copies of the means (the posed model has them): only the
+  /// reference loops read them, so that kReference is double precision end to end.
+  const double* x_double = nullptr;
+  const double* y_double = nullptr;
+  const double* z_double = nullptr;
   int count = 0;
   int padded = 0;
 };

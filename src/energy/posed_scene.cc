@@ -9,10 +9,12 @@ void GaussianBuffer::resize(int n) {
   padded = (n + DataMixture::kPadding - 1) / DataMixture::kPadding * DataMixture::kPadding;
   if (static_cast<int>(x.size()) < padded) {
     for (auto* v : {&x, &y, &z, &sigma2, &weight}) v->resize(std::size_t(padded));
+    for (auto* v : {&x_double, &y_double, &z_double}) v->resize(std::size_t(padded));
     label.resize(std::size_t(padded));
   }
   for (int i = n; i < padded; ++i) {
     x[i] = y[i] = z[i] = 0.0f;
+    x_double[i] = y_double[i] = z_double[i] = 0.0;
     sigma2[i] = 1.0f;
     weight[i] = 0.0f;
     label[i] = static_cast<std::uint8_t>(PartLabel::kBackground);
@@ -27,6 +29,9 @@ GaussianArrays GaussianBuffer::arrays() const {
   a.sigma2 = sigma2.data();
   a.weight = weight.data();
   a.label = label.data();
+  a.x_double = x_double.data();
+  a.y_double = y_double.data();
+  a.z_double = z_double.data();
   a.count = count;
   a.padded = padded;
   return a;
@@ -64,6 +69,9 @@ Status PosedScene::prepare(const EnergyInputs& inputs, const ScenePose& pose,
     hand_arrays_.x[g] = float(h.mean.x());
     hand_arrays_.y[g] = float(h.mean.y());
     hand_arrays_.z[g] = float(h.mean.z());
+    hand_arrays_.x_double[g] = h.mean.x();
+    hand_arrays_.y_double[g] = h.mean.y();
+    hand_arrays_.z_double[g] = h.mean.z();
     hand_arrays_.sigma2[g] = float(h.sigma * h.sigma);
     hand_arrays_.weight[g] = inputs.hand_visibility ? inputs.hand_visibility[g] : 1.0f;
     hand_arrays_.label[g] = static_cast<std::uint8_t>(inputs.hand_model->gaussian(g).part);
@@ -80,6 +88,9 @@ Status PosedScene::prepare(const EnergyInputs& inputs, const ScenePose& pose,
     object_arrays_.x[g] = float(m.x());
     object_arrays_.y[g] = float(m.y());
     object_arrays_.z[g] = float(m.z());
+    object_arrays_.x_double[g] = m.x();
+    object_arrays_.y_double[g] = m.y();
+    object_arrays_.z_double[g] = m.z();
     object_arrays_.sigma2[g] = float(local.sigma * local.sigma);
     object_arrays_.weight[g] = inputs.object_visibility ? inputs.object_visibility[g] : 1.0f;
     object_arrays_.label[g] = static_cast<std::uint8_t>(PartLabel::kObject);

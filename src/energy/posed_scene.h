@@ -14,6 +14,7 @@ namespace hotrack::internal {
 /// Float structure-of-arrays storage for up to `capacity` Gaussians, padded to 16.
 struct GaussianBuffer {
   std::vector<float> x, y, z, sigma2, weight;
+  std::vector<double> x_double, y_double, z_double;  // the means before rounding to float
   std::vector<std::uint8_t> label;
   int count = 0;
   int padded = 0;

@@ -6,6 +6,14 @@
 #include "hotrack/scene.h"
 
 namespace hotrack::internal {
+namespace {
+
+// Mean k of a set, in double when the set has double copies.
+double meanX(const GaussianArrays& a, int k) { return a.x_double ? a.x_double[k] : a.x[k]; }
+double meanY(const GaussianArrays& a, int k) { return a.y_double ? a.y_double[k] : a.y[k]; }
+double meanZ(const GaussianArrays& a, int k) { return a.z_double ? a.z_double[k] : a.z[k]; }
+
+}  // namespace
 
 double gaussianOverlap(double dist2, double sigma2_i, double sigma2_j) {
   constexpr double kTwoPi = 6.283185307179586;
@@ -26,9 +34,9 @@ void overlapRowsReference(const GaussianArrays& rows, const GaussianArrays& cols
   for (int i = 0; i < rows.count; ++i) {
     double v = 0, gx = 0, gy = 0, gz = 0;
     for (int j = 0; j < cols.padded; ++j) {
-      const double dx = double(cols.x[j]) - rows.x[i];
-      const double dy = double(cols.y[j]) - rows.y[i];
-      const double dz = double(cols.z[j]) - rows.z[i];
+      const double dx = meanX(cols, j) - meanX(rows, i);
+      const double dy = meanY(cols, j) - meanY(rows, i);
+      const double dz = meanZ(cols, j) - meanZ(rows, i);
       const double s = double(rows.sigma2[i]) + cols.sigma2[j];
       const double o =
           cols.weight[j] * gaussianOverlap(dx * dx + dy * dy + dz * dz, rows.sigma2[i], cols.sigma2[j]);
@@ -52,9 +60,9 @@ void semanticRowsReference(const GaussianArrays& rows, const std::uint8_t* row_l
     double v = 0, gx = 0, gy = 0, gz = 0;
     for (int j = 0; j < cols.padded; ++j) {
       if (!semanticLabelsMatch(row_labels[i], cols.label[j])) continue;
-      const double dx = double(rows.x[i]) - cols.x[j];
-      const double dy = double(rows.y[i]) - cols.y[j];
-      const double dz = double(rows.z[i]) - cols.z[j];
+      const double dx = meanX(rows, i) - meanX(cols, j);
+      const double dy = meanY(rows, i) - meanY(cols, j);
+      const double dz = meanZ(rows, i) - meanZ(cols, j);
       const double d2 = dx * dx + dy * dy + dz * dz;
       const double d = std::sqrt(d2);
       if (d > r_max) continue;

@@ -23,8 +23,8 @@
 //    >= ~10 mm², and few E_s pairs cross the r_max kink within a step), a floor of 1e-2 of the
 //    largest component and tolerance 3e-2; in addition the error relative to the largest
 //    component must stay below 2e-3.
-//    DISABLED_ReferenceTermsPassTheDefaultCheck is the tight check of the library's kReference
-//    terms at the checker's defaults; it fails until E_a / E_s read double means in kReference.
+//    ReferenceTermsPassTheDefaultCheck is the tight check of the library's kReference terms at
+//    the checker's defaults (1e-5; the reference loops read the posed model's double means).
 // The worst errors per term and scene kind are printed ("[gradient] …").
 #include <gtest/gtest.h>
 
@@ -455,8 +455,8 @@ TEST(DoubleTerms, ProductionEqualsDouble) {
 }
 
 // The library's kReference E_a and E_s under the checker's defaults and tolerance 1e-5, as the
-// double terms pass it. Fails while PosedScene feeds float means to the reference loops.
-TEST(DoubleTerms, DISABLED_ReferenceTermsPassTheDefaultCheck) {
+// double terms pass it.
+TEST(DoubleTerms, ReferenceTermsPassTheDefaultCheck) {
   ASSERT_TRUE(scenes().error.empty()) << scenes().error;
   GradientCheckOptions options;  // as PassTheDefaultGradientCheckAtTolerance1e5
   options.tolerance = 1e-5;
