@@ -19,18 +19,7 @@
 #include "energy/reference_kernels.h"
 #include "hotrack/gradient_check.h"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-// Not inlined: GCC's -Wmismatched-new-delete would otherwise see free() meet operator new.
-[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "support/allocation_counter.h"
 
 namespace hotrack::energy_test {
 namespace {
@@ -38,9 +27,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 long allocationsDuring(const std::function<void()>& work) {
-  const long before = g_allocations.load();
+  const long before = hotrack_test::allocationCount();
   work();
-  return g_allocations.load() - before;
+  return hotrack_test::allocationCount() - before;
 }
 
 bool contains(const std::string& text, const std::string& part) {

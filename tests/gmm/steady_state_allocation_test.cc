@@ -13,24 +13,14 @@
 
 #include "segmentation/synthetic_scene.h"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "support/allocation_counter.h"
 
 namespace {
 
 long allocationsDuring(const std::function<void()>& work) {
-  const long before = g_allocations.load();
+  const long before = hotrack_test::allocationCount();
   work();
-  return g_allocations.load() - before;
+  return hotrack_test::allocationCount() - before;
 }
 
 TEST(SteadyState, MixturesDoNotAllocate) {

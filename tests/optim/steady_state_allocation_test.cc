@@ -13,17 +13,7 @@
 
 #include "optim/rendered_scene.h"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "support/allocation_counter.h"
 
 namespace {
 
@@ -56,23 +46,23 @@ TEST(SteadyState, MinimizeAllocatesNothingBeyondTheEnergy) {
     // The energy's own allocations per evaluation (0 once the energy keeps its promise).
     double e = 0;
     std::array<double, kSceneNumParams> g{};
-    long before = g_allocations.load();
+    long before = hotrack_test::allocationCount();
     ASSERT_TRUE((*energy)->evaluate(inputs[3], starts[3], &e, g.data()).ok());
-    const long per_evaluation = g_allocations.load() - before;
+    const long per_evaluation = hotrack_test::allocationCount() - before;
     if (per_evaluation != 0) {
       std::printf("note: the energy '%s' allocates %ld time(s) per evaluate\n", (*energy)->name(),
                   per_evaluation);
     }
 
     long evaluations = 0;
-    before = g_allocations.load();
+    before = hotrack_test::allocationCount();
     for (int i = 0; i < 4; ++i) {
       ScenePose pose = starts[i];
       const Status status = (*opt)->minimize(**energy, inputs[i], &pose, &report);
       EXPECT_TRUE(status.ok());
       evaluations += report.evaluations;
     }
-    const long counted = g_allocations.load() - before;
+    const long counted = hotrack_test::allocationCount() - before;
     EXPECT_EQ(counted - per_evaluation * evaluations, 0)
         << optimizerKindName(kind) << ": " << counted << " allocations in " << evaluations
         << " evaluations";

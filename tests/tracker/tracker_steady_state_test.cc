@@ -22,24 +22,7 @@
 
 #include "support/test_support.h"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "support/allocation_counter.h"
 
 using namespace hotrack;
 
@@ -135,12 +118,12 @@ long allocationsInSteadyState(const Config& config, std::string* statuses) {
   }
   TrackStatus seen[10];
   Status st[10];
-  const long before = g_allocations.load();
+  const long before = hotrack_test::allocationCount();
   for (int i = 6; i < 16; ++i) {
     st[i - 6] = (*tracker)->track(f.frames[std::size_t(i)].view(), &result);
     seen[i - 6] = result.status;
   }
-  const long n = g_allocations.load() - before;
+  const long n = hotrack_test::allocationCount() - before;
   for (int i = 0; i < 10; ++i) {
     EXPECT_TRUE(st[i].ok()) << st[i].toString();
     *statuses += std::string(trackStatusName(seen[i])) + " ";
