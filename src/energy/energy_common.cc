@@ -2,15 +2,8 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
-#include <sstream>
 
 namespace hotrack::internal {
-
-std::string energyValueMessage(const std::string& name, double value, const char* requirement) {
-  std::ostringstream out;
-  out << name << " = " << value << ": " << requirement;
-  return out.str();
-}
 
 Eigen::Matrix3d skewMatrix(const Eigen::Vector3d& v) {
   Eigen::Matrix3d m;

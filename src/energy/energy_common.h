@@ -2,12 +2,8 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <string>
 
 namespace hotrack::internal {
-
-/// "name = value: requirement", the shape of every option error in the library.
-std::string energyValueMessage(const std::string& name, double value, const char* requirement);
 
 /// [v]×, the cross-product matrix.
 Eigen::Matrix3d skewMatrix(const Eigen::Vector3d& v);

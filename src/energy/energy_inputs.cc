@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "energy/energy_common.h"
+#include "segmentation/option_check.h"
 #include "energy/pair_kernels.h"
 #include "energy/posed_scene.h"
 #include "hotrack/energy.h"
@@ -11,14 +12,14 @@
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {
 
-using internal::energyValueMessage;
+using internal::fieldError;
 
 Status ScenePose::applyIncrement(const double* delta) {
   if (delta == nullptr) return invalidArgument("ScenePose::applyIncrement: delta is null");
   for (int i = 0; i < kSceneNumParams; ++i) {
     if (!std::isfinite(delta[i])) {
-      return invalidArgument(energyValueMessage("delta[" + std::to_string(i) + "]", delta[i],
-                                                "must be finite"));
+      return fieldError("delta[" + std::to_string(i) + "]", delta[i],
+                                                "must be finite");
     }
   }
   HOTRACK_RETURN_IF_ERROR(hand.applyIncrement(delta));
@@ -50,9 +51,9 @@ Status checkFactors(const float* values, int count, const char* name) {
   if (values == nullptr) return Status();
   for (int i = 0; i < count; ++i) {
     if (!(values[i] >= 0.0f && values[i] <= 1.0f)) {
-      return invalidArgument(energyValueMessage(std::string("energy inputs: ") + name + "[" +
+      return fieldError(std::string("energy inputs: ") + name + "[" +
                                                     std::to_string(i) + "]",
-                                                values[i], "must be in [0, 1]"));
+                                                values[i], "must be in [0, 1]");
     }
   }
   return Status();
@@ -100,8 +101,7 @@ Status EnergyInputs::validate() const {
                              ": must be in [0, " + std::to_string(object_count) + ")");
     }
     if (!std::isfinite(t.target_mm) || t.target_mm < 0) {
-      return invalidArgument(
-          energyValueMessage(name() + ".target_mm", t.target_mm, "must be finite and >= 0"));
+      return fieldError(name() + ".target_mm", t.target_mm, "must be finite and >= 0");
     }
   }
   if (!std::isfinite(data_self_overlap)) {
@@ -128,12 +128,11 @@ double dataSelfOverlap(const DataMixture* hand_data, const DataMixture* object_d
 
 Status EnergyOptions::validate() const {
   if (!(std::isfinite(semantic_cutoff_mm) && semantic_cutoff_mm > 0)) {
-    return invalidArgument(
-        energyValueMessage("energy.semantic_cutoff_mm", semantic_cutoff_mm, "must be > 0"));
+    return fieldError("energy.semantic_cutoff_mm", semantic_cutoff_mm, "must be > 0");
   }
   if (!(self_overlap_weight >= 0.0 && self_overlap_weight <= 1.0)) {
-    return invalidArgument(energyValueMessage("energy.self_overlap_weight", self_overlap_weight,
-                                              "must be in [0, 1]"));
+    return fieldError("energy.self_overlap_weight", self_overlap_weight,
+                                              "must be in [0, 1]");
   }
   if (precision != EnergyPrecision::kFast && precision != EnergyPrecision::kReference) {
     return invalidArgument("energy.precision: unknown value");
@@ -149,7 +148,7 @@ Status EnergyWeights::validate() const {
                                                    {"weights.occlusion", occlusion}};
   for (const auto& [name, value] : fields) {
     if (!(std::isfinite(value) && value >= 0)) {
-      return invalidArgument(energyValueMessage(name, value, "must be finite and >= 0"));
+      return fieldError(name, value, "must be finite and >= 0");
     }
   }
   return Status();
@@ -157,8 +156,7 @@ Status EnergyWeights::validate() const {
 
 Status TouchOptions::validate() const {
   if (!(release_factor > 1.0 && release_factor <= 10.0)) {
-    return invalidArgument(
-        energyValueMessage("touch.release_factor", release_factor, "must be in (1, 10]"));
+    return fieldError("touch.release_factor", release_factor, "must be in (1, 10]");
   }
   return Status();
 }

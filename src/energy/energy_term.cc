@@ -46,17 +46,24 @@ void overlap(EnergyPrecision precision, const GaussianArrays& rows, const Gaussi
   }
 }
 
-// Adds scale · row_grad[i] to the mean gradient of each row.
+// Adds scale · w_i · row_grad[i] (w_i = 1 without weights) to the mean gradient of each row.
 template <typename MeanOf>
-void addRowGradients(const GaussianArrays& rows, const double* row_grad, const double* factor,
+void addRowGradients(const GaussianArrays& rows, const double* row_grad, const float* weights,
                      double scale, MeanOf mean_of) {
   for (int i = 0; i < rows.count; ++i) {
-    const double s = scale * (factor ? factor[i] : 1.0);
+    const double s = scale * (weights ? double(weights[i]) : 1.0);
     double* m = mean_of(i);
     m[0] += s * row_grad[3 * i];
     m[1] += s * row_grad[3 * i + 1];
     m[2] += s * row_grad[3 * i + 2];
   }
+}
+
+// Σ_i w_i value[i] over the rows.
+double weightedSum(const GaussianArrays& rows, const std::vector<double>& value) {
+  double total = 0;
+  for (int i = 0; i < rows.count; ++i) total += double(rows.weight[i]) * value[std::size_t(i)];
+  return total;
 }
 
 }  // namespace
@@ -68,8 +75,9 @@ double AlignmentTerm::accumulate(const PosedScene& scene, double weight,
   const double data_overlap = scene.inputs().data_self_overlap;
   const double scale = options_.normalise_alignment && data_overlap > 0 ? 1.0 / data_overlap : 1.0;
   weight *= scale;
+  const double beta = options_.self_overlap_weight;
   Parts parts;
-  parts.data = scene.inputs().data_self_overlap;
+  parts.data = data_overlap;
   for (int kind = 0; kind < 2; ++kind) {
     const bool hand = kind == 0;
     const GaussianArrays model = hand ? scene.handArrays().arrays() : scene.objectArrays().arrays();
@@ -81,37 +89,23 @@ double AlignmentTerm::accumulate(const PosedScene& scene, double weight,
     auto mean_of = [&](int i) {
       return hand ? gradient->handMean(i) : gradient->objectMean(i);
     };
-    const double beta = options_.self_overlap_weight;
-    const bool hand_self = hand;
-    if (!hand) {
-      // Rigid: the object's model–model part has no gradient and changes only with f_i.
-      parts.model += objectSelfOverlap(scene);
-    } else {
+    if (hand) {
       // Model–model: Σ_ij w_i w_j O_ij; each pair counts twice in ∂/∂μ_k, hence 2 w_k.
       overlap(options_.precision, model, model, row_value_.data(), grad);
-    }
-    for (int i = 0; hand_self && i < model.count; ++i) {
-      parts.model += double(model.weight[i]) * row_value_[std::size_t(i)];
-      if (grad) {
-        double* m = mean_of(i);
-        const double s = 2.0 * beta * weight * model.weight[i];
-        for (int c = 0; c < 3; ++c) m[c] += s * row_grad_[std::size_t(3 * i + c)];
-      }
+      parts.model += weightedSum(model, row_value_);
+      if (grad) addRowGradients(model, grad, model.weight, 2.0 * beta * weight, mean_of);
+    } else {
+      // Rigid: the object's model–model part has no gradient and changes only with f_i.
+      parts.model += objectSelfOverlap(scene);
     }
     if (data.count == 0) continue;
     // Data–model: −2 Σ_ij w_i O_ij (data weights 1).
     overlap(options_.precision, model, data, row_value_.data(), grad);
-    for (int i = 0; i < model.count; ++i) {
-      parts.cross += double(model.weight[i]) * row_value_[std::size_t(i)];
-      if (grad) {
-        double* m = mean_of(i);
-        const double s = -2.0 * weight * model.weight[i];
-        for (int c = 0; c < 3; ++c) m[c] += s * row_grad_[std::size_t(3 * i + c)];
-      }
-    }
+    parts.cross += weightedSum(model, row_value_);
+    if (grad) addRowGradients(model, grad, model.weight, -2.0 * weight, mean_of);
   }
   parts_ = parts;
-  return scale * (parts.data + options_.self_overlap_weight * parts.model - 2.0 * parts.cross);
+  return scale * (parts.data + beta * parts.model - 2.0 * parts.cross);
 }
 
 double AlignmentTerm::objectSelfOverlap(const PosedScene& scene) {
@@ -129,8 +123,7 @@ double AlignmentTerm::objectSelfOverlap(const PosedScene& scene) {
   // The cache's vectors keep their capacity; they grow only with a larger object model.
   row_value_.resize(std::size_t(model.count));
   overlap(options_.precision, model, model, row_value_.data(), nullptr);
-  double total = 0;
-  for (int i = 0; i < model.count; ++i) total += double(model.weight[i]) * row_value_[std::size_t(i)];
+  const double total = weightedSum(model, row_value_);
   cached_object_ = object;
   cached_weights_.assign(model.weight, model.weight + model.count);
   cached_local_.assign(local.begin(), local.end());

@@ -7,28 +7,27 @@
 #include <sstream>
 
 #include "energy/energy_common.h"
+#include "segmentation/option_check.h"
 
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {
 
-using internal::energyValueMessage;
+using internal::fieldError;
 
 Status GradientCheckOptions::validate() const {
   if (!(std::isfinite(translation_step_mm) && translation_step_mm > 0)) {
-    return invalidArgument(energyValueMessage("gradient_check.translation_step_mm",
-                                              translation_step_mm, "must be > 0"));
+    return fieldError("gradient_check.translation_step_mm",
+                                              translation_step_mm, "must be > 0");
   }
   if (!(std::isfinite(angle_step_rad) && angle_step_rad > 0)) {
-    return invalidArgument(
-        energyValueMessage("gradient_check.angle_step_rad", angle_step_rad, "must be > 0"));
+    return fieldError("gradient_check.angle_step_rad", angle_step_rad, "must be > 0");
   }
   if (!(tolerance > 0 && tolerance < 1)) {
-    return invalidArgument(
-        energyValueMessage("gradient_check.tolerance", tolerance, "must be in (0, 1)"));
+    return fieldError("gradient_check.tolerance", tolerance, "must be in (0, 1)");
   }
   if (!(absolute_floor_fraction >= 0 && absolute_floor_fraction < 1)) {
-    return invalidArgument(energyValueMessage("gradient_check.absolute_floor_fraction",
-                                              absolute_floor_fraction, "must be in [0, 1)"));
+    return fieldError("gradient_check.absolute_floor_fraction",
+                                              absolute_floor_fraction, "must be in [0, 1)");
   }
   return Status();
 }

@@ -7,13 +7,13 @@
 #include <limits>
 #include <string>
 
-#include "energy/energy_common.h"
+#include "segmentation/option_check.h"
 #include "optim/optim_common.h"
 
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {
 
-using internal::energyValueMessage;
+using internal::fieldError;
 
 const char* optimizerKindName(OptimizerKind kind) {
   switch (kind) {
@@ -41,39 +41,33 @@ Status OptimizerOptions::validate() const {
                            ": must be model or levers");
   }
   if (iterations < 1 || iterations > 100000) {
-    return invalidArgument(
-        energyValueMessage("optimizer.iterations", iterations, "must be 1 to 100000"));
+    return fieldError("optimizer.iterations", iterations, "must be 1 to 100000");
   }
   // Written as !(in range) so that NaN fails every test.
   if (!(max_step_mm > 0 && max_step_mm <= 1000)) {
-    return invalidArgument(
-        energyValueMessage("optimizer.max_step_mm", max_step_mm, "must be in (0, 1000]"));
+    return fieldError("optimizer.max_step_mm", max_step_mm, "must be in (0, 1000]");
   }
   if (!(initial_step_mm > 0 && initial_step_mm <= max_step_mm)) {
-    return invalidArgument(energyValueMessage(
+    return fieldError(
         "optimizer.initial_step_mm", initial_step_mm,
-        ("must be in (0, max_step_mm = " + std::to_string(max_step_mm) + "]").c_str()));
+        ("must be in (0, max_step_mm = " + std::to_string(max_step_mm) + "]").c_str());
   }
   if (!(min_step_mm >= 0 && min_step_mm <= initial_step_mm)) {
-    return invalidArgument(energyValueMessage(
+    return fieldError(
         "optimizer.min_step_mm", min_step_mm,
-        ("must be in [0, initial_step_mm = " + std::to_string(initial_step_mm) + "]").c_str()));
+        ("must be in [0, initial_step_mm = " + std::to_string(initial_step_mm) + "]").c_str());
   }
   if (!(grow_factor >= 1 && grow_factor <= 10)) {
-    return invalidArgument(
-        energyValueMessage("optimizer.grow_factor", grow_factor, "must be in [1, 10]"));
+    return fieldError("optimizer.grow_factor", grow_factor, "must be in [1, 10]");
   }
   if (!(shrink_factor > 0 && shrink_factor < 1)) {
-    return invalidArgument(
-        energyValueMessage("optimizer.shrink_factor", shrink_factor, "must be in (0, 1)"));
+    return fieldError("optimizer.shrink_factor", shrink_factor, "must be in (0, 1)");
   }
   if (lbfgs_memory < 1 || lbfgs_memory > 64) {
-    return invalidArgument(
-        energyValueMessage("optimizer.lbfgs_memory", lbfgs_memory, "must be 1 to 64"));
+    return fieldError("optimizer.lbfgs_memory", lbfgs_memory, "must be 1 to 64");
   }
   if (!(armijo_c1 > 0 && armijo_c1 < 0.5)) {
-    return invalidArgument(
-        energyValueMessage("optimizer.armijo_c1", armijo_c1, "must be in (0, 0.5)"));
+    return fieldError("optimizer.armijo_c1", armijo_c1, "must be in (0, 0.5)");
   }
   const std::pair<const char*, double> levers[] = {
       {"optimizer.hand_rotation_lever_mm", hand_rotation_lever_mm},
@@ -81,7 +75,7 @@ Status OptimizerOptions::validate() const {
       {"optimizer.object_rotation_lever_mm", object_rotation_lever_mm}};
   for (const auto& [name, value] : levers) {
     if (!(value >= 1 && value <= 1000)) {
-      return invalidArgument(energyValueMessage(name, value, "must be in [1, 1000]"));
+      return fieldError(name, value, "must be in [1, 1000]");
     }
   }
   return Status();

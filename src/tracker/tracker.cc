@@ -237,16 +237,15 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
   // Automatic initialisation from the frame alone.
   TrackStatus status = TrackStatus::kTracked;
   internal::InitWorkspace ws;
+  fillInitWorkspace(&ws, self_overlap);
   t = Clock::now();
   if (has_object && !object_initialised && !object_data.empty()) {
-    fillInitWorkspace(&ws, self_overlap);
     HOTRACK_RETURN_IF_ERROR(internal::searchObjectPose(ws, &previous.object));
     before_previous.object = previous.object;
     object_initialised = true;
     result->ms.initialise = msSince(t);
   }
   if (!initialised) {
-    fillInitWorkspace(&ws, self_overlap);
     ScenePose best;
     double best_val = 0;
     HOTRACK_RETURN_IF_ERROR(
@@ -261,13 +260,8 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
 
   // 5: visibility f_i, f̂_i and the touch set at the last pose (§5, §7).
   t = Clock::now();
-  HOTRACK_RETURN_IF_ERROR(hand_model.evaluate(previous.hand, &kinematics, false));
-  object_gaussians.clear();
-  if (has_object) object_model.gaussiansInCamera(previous.object, &object_gaussians);
+  HOTRACK_RETURN_IF_ERROR(internal::computeVisibility(ws, previous));
   const int object_count = static_cast<int>(object_gaussians.size());
-  HOTRACK_RETURN_IF_ERROR(visibility.compute(camera, kinematics.gaussians.data(),
-                                             kHandNumGaussians, object_gaussians.data(),
-                                             object_count, options.visibility));
   HOTRACK_RETURN_IF_ERROR(touches.update(hand_model, kinematics, object_gaussians.data(),
                                          object_count, options.touch));
   inputs = EnergyInputs();

@@ -1,29 +1,14 @@
 // TrackerOptions and InitOptions validation, and the status names.
 #include <cmath>
-#include <sstream>
 
 #include "hotrack/tracker.h"
+#include "segmentation/option_check.h"
 
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {
 
-namespace {
-
-std::string message(const char* name, double value, const char* requirement) {
-  std::ostringstream out;
-  out << name << " = " << value << ": " << requirement;
-  return out.str();
-}
-
-Status checkInt(const char* name, int value, int lo, int hi) {
-  if (value < lo || value > hi) {
-    return invalidArgument(std::string(name) + " = " + std::to_string(value) + ": must be " +
-                           std::to_string(lo) + " to " + std::to_string(hi));
-  }
-  return Status();
-}
-
-}  // namespace
+using internal::checkIntRange;
+using internal::fieldError;
 
 TrackerOptions TrackerOptions::forSequence(const SequenceInfo& info) {
   TrackerOptions o;
@@ -44,16 +29,16 @@ TrackerOptions TrackerOptions::forSequence(const SequenceInfo& info) {
 }
 
 Status InitOptions::validate() const {
-  HOTRACK_RETURN_IF_ERROR(checkInt("init.hypotheses", hypotheses, 1, 64));
-  HOTRACK_RETURN_IF_ERROR(checkInt("init.iterations", iterations, 1, 1000));
-  HOTRACK_RETURN_IF_ERROR(checkInt("init.refine_iterations", refine_iterations, 0, 1000));
-  return checkInt("init.min_hand_gaussians", min_hand_gaussians, 1, 10000);
+  HOTRACK_RETURN_IF_ERROR(checkIntRange("init.hypotheses", hypotheses, 1, 64));
+  HOTRACK_RETURN_IF_ERROR(checkIntRange("init.iterations", iterations, 1, 1000));
+  HOTRACK_RETURN_IF_ERROR(checkIntRange("init.refine_iterations", refine_iterations, 0, 1000));
+  return checkIntRange("init.min_hand_gaussians", min_hand_gaussians, 1, 10000);
 }
 
 Status TrackerOptions::validate() const {
   HOTRACK_RETURN_IF_ERROR(camera.validate().withContext("tracker.camera"));
   if (!(hand_scale >= 0.3 && hand_scale <= 3.0)) {
-    return invalidArgument(message("tracker.hand_scale", hand_scale, "must be in [0.3, 3]"));
+    return fieldError("tracker.hand_scale", hand_scale, "must be in [0.3, 3]");
   }
   if (hand_side != HandSide::kLeft && hand_side != HandSide::kRight) {
     return invalidArgument("tracker.hand_side: unknown value");
@@ -70,14 +55,12 @@ Status TrackerOptions::validate() const {
     return invalidArgument("tracker.proposals: unknown value");
   }
   if (!(label_preference >= 0.5 && label_preference <= 2.0)) {
-    return invalidArgument(
-        message("tracker.label_preference", label_preference, "must be in [0.5, 2]"));
+    return fieldError("tracker.label_preference", label_preference, "must be in [0.5, 2]");
   }
   if (!(lost_confidence >= 0.0 && lost_confidence <= 1.0)) {
-    return invalidArgument(
-        message("tracker.lost_confidence", lost_confidence, "must be in [0, 1]"));
+    return fieldError("tracker.lost_confidence", lost_confidence, "must be in [0, 1]");
   }
-  return checkInt("tracker.lost_frames", lost_frames, 1, 1000);
+  return checkIntRange("tracker.lost_frames", lost_frames, 1, 1000);
 }
 
 const char* trackStatusName(TrackStatus status) {
