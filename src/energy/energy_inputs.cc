@@ -145,7 +145,8 @@ Status EnergyWeights::validate() const {
                                                    {"weights.temporal", temporal},
                                                    {"weights.semantic", semantic},
                                                    {"weights.contact", contact},
-                                                   {"weights.occlusion", occlusion}};
+                                                   {"weights.occlusion", occlusion},
+                                                   {"weights.silhouette", silhouette}};
   for (const auto& [name, value] : fields) {
     if (!(std::isfinite(value) && value >= 0)) {
       return fieldError(name, value, "must be finite and >= 0");
@@ -185,6 +186,9 @@ Status TouchSet::update(const HandModel& hand_model, const HandKinematics& hand,
     }
   }
   constraints_.resize(kept);
+  // At most one touch per fingertip and object Gaussian: reserving that once keeps a frame
+  // that touches more than any before it from allocating (TrackerSteadyState).
+  constraints_.reserve(std::size_t(kHandNumFingers) * std::size_t(std::max(object_count, 0)));
   for (int f = 0; f < kHandNumFingers; ++f) {
     const int k = hand_model.fingertipGaussian(static_cast<HandFinger>(f));
     const double sigma_k = hand.gaussians[std::size_t(k)].sigma;

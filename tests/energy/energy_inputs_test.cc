@@ -195,6 +195,9 @@ TEST(EnergyOptionsValidate, MessagesNameTheField) {
   w = EnergyWeights{};
   w.occlusion = -2;
   EXPECT_ERROR_NAMES(w.validate(), "weights.occlusion");
+  w = EnergyWeights{};
+  w.silhouette = -1;
+  EXPECT_ERROR_NAMES(w.validate(), "weights.silhouette");
 
   EnergyOptions o;
   EXPECT_TRUE(o.validate().ok());
@@ -284,8 +287,8 @@ TEST(CombinedEnergyCreate, RejectsBadWeightsAndLeavesOutZeroWeights) {
     const char* terms;
   };
   for (const Expect& x :
-       {Expect{EnergyKind::kAlign, "align", "alignment joint_limits temporal contact occlusion "},
-        Expect{EnergyKind::kLabel, "label", "alignment semantic joint_limits "},
+       {Expect{EnergyKind::kAlign, "align", "alignment joint_limits temporal contact occlusion silhouette "},
+        Expect{EnergyKind::kLabel, "label", "alignment semantic joint_limits silhouette "},
         Expect{EnergyKind::kVal, "val", "alignment joint_limits "}}) {
     e = CombinedEnergy::create(x.kind);
     ASSERT_TRUE(e.ok());
@@ -302,6 +305,7 @@ TEST(CombinedEnergyCreate, RejectsBadWeightsAndLeavesOutZeroWeights) {
   EnergyWeights zero;
   zero.contact = 0;
   zero.temporal = 0;
+  zero.silhouette = 0;
   e = CombinedEnergy::create(EnergyKind::kAlign, zero);
   ASSERT_TRUE(e.ok());
   EXPECT_EQ((*e)->termCount(), 3);
@@ -309,6 +313,7 @@ TEST(CombinedEnergyCreate, RejectsBadWeightsAndLeavesOutZeroWeights) {
   zero = EnergyWeights{};
   zero.semantic = 0;
   zero.limits = 0;
+  zero.silhouette = 0;
   e = CombinedEnergy::create(EnergyKind::kLabel, zero);
   ASSERT_TRUE(e.ok());
   EXPECT_EQ((*e)->termCount(), 1);
@@ -339,6 +344,7 @@ TEST_F(EnergyInputsTest, CombinedValueIsTheWeightedSumOfItsTerms) {
       if (name == "temporal") alone = std::make_unique<TemporalTerm>();
       if (name == "contact") alone = std::make_unique<ContactTerm>();
       if (name == "occlusion") alone = std::make_unique<OcclusionTerm>();
+      if (name == "silhouette") alone = std::make_unique<SilhouetteTerm>();
       ASSERT_NE(alone, nullptr) << name;
       double v = 0;
       std::array<double, kSceneNumParams> gi{};

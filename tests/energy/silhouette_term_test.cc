@@ -1,0 +1,127 @@
+// SilhouetteTerm (E_f) and the tracker's signed distance image: E_f is 0 while the visible
+// object Gaussians project well inside the foreground, grows as the box leaves it, ignores
+// Gaussians of weight 0, and its gradient matches central differences on a smooth (linear)
+// distance image, where bilinear interpolation has no kinks.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "hotrack/energy.h"
+#include "hotrack/gradient_check.h"
+#include "tracker/silhouette.h"
+
+namespace hotrack {
+namespace {
+
+CameraIntrinsics camera() {
+  CameraIntrinsics c;
+  c.width = 320;
+  c.height = 240;
+  c.fx = 224.5;
+  c.fy = 230.5;
+  c.cx = 160;
+  c.cy = 120;
+  return c;
+}
+
+struct Scene {
+  HandModel hand = *HandModel::defaultModel(HandSide::kRight, 1.0);
+  ObjectModel object;
+  std::vector<float> visibility;
+  std::vector<float> sdf;
+  ScenePose pose;
+
+  explicit Scene(double slope) {
+    ObjectShapeSpec box;
+    box.shape = ObjectShape::kBox;
+    box.size_mm = Eigen::Vector3d(40, 60, 90);
+    object = *ObjectModel::fromShape(box);
+    visibility.assign(std::size_t(object.gaussianCount()), 1.0f);
+    pose.hand.translation = Eigen::Vector3d(0, 0, 500);
+    pose.object = RigidPose::fromAxisAngle(Eigen::Vector3d(0.1, 0.2, 0.3),
+                                           Eigen::Vector3d(0, 0, 450));
+    // s(u, v) = slope · (200 − u): the foreground is everything left of column 200.
+    const CameraIntrinsics c = camera();
+    sdf.resize(std::size_t(c.width) * c.height);
+    for (int v = 0; v < c.height; ++v)
+      for (int u = 0; u < c.width; ++u) sdf[std::size_t(v) * c.width + u] = float(slope * (200 - u));
+  }
+
+  EnergyInputs inputs() const {
+    EnergyInputs in;
+    in.hand_model = &hand;
+    in.object_model = &object;
+    in.object_visibility = visibility.data();
+    in.previous = in.before_previous = pose;
+    in.silhouette_distance_px = sdf.data();
+    in.silhouette_camera = camera();
+    return in;
+  }
+};
+
+double energyAt(const Scene& s, double x_mm) {
+  ScenePose p = s.pose;
+  p.object.translation.x() = x_mm;
+  SilhouetteTerm term;
+  double e = -1;
+  EXPECT_TRUE(term.evaluate(s.inputs(), p, &e, nullptr).ok());
+  return e;
+}
+
+TEST(SilhouetteTerm, ZeroInsideGrowingOutside) {
+  const Scene s(1.0);
+  // Column 200 is 80 px right of the centre: x = 80 · 450 / 224.5 ≈ 160 mm at the box's depth.
+  EXPECT_EQ(energyAt(s, -100), 0.0);
+  const double near_edge = energyAt(s, 120), over = energyAt(s, 160), beyond = energyAt(s, 200);
+  EXPECT_GT(over, near_edge);
+  EXPECT_GT(beyond, over);
+  EXPECT_GT(over, 0.0);
+}
+
+TEST(SilhouetteTerm, HiddenGaussiansDoNotCount) {
+  Scene s(1.0);
+  std::fill(s.visibility.begin(), s.visibility.end(), 0.0f);
+  EXPECT_EQ(energyAt(s, 200), 0.0);
+}
+
+TEST(SilhouetteTerm, OffWithoutADistanceImage) {
+  const Scene s(1.0);
+  EnergyInputs in = s.inputs();
+  in.silhouette_distance_px = nullptr;
+  ScenePose p = s.pose;
+  p.object.translation.x() = 200;
+  SilhouetteTerm term;
+  double e = -1;
+  ASSERT_TRUE(term.evaluate(in, p, &e, nullptr).ok());
+  EXPECT_EQ(e, 0.0);
+}
+
+TEST(SilhouetteTerm, GradientMatchesCentralDifferences) {
+  const Scene s(0.5);
+  ScenePose p = s.pose;
+  p.object.translation.x() = 150;  // partly outside: some Gaussians active, some not
+  SilhouetteTerm term;
+  GradientCheckOptions o;
+  o.tolerance = 1e-5;
+  auto report = checkGradient(term, s.inputs(), p, o);
+  ASSERT_TRUE(report.ok()) << report.status().toString();
+  EXPECT_TRUE(report->passed) << report->summary();
+}
+
+TEST(ForegroundSignedDistance, PositiveInsideNegativeOutside) {
+  const int w = 40, h = 30;
+  std::vector<float> hand(std::size_t(w * h), 0.0f), object(std::size_t(w * h), 0.0f), sdf,
+      scratch;
+  for (int y = 10; y < 20; ++y)
+    for (int x = 10; x < 20; ++x) (x < 15 ? hand : object)[std::size_t(y * w + x)] = 400.0f;
+  internal::foregroundSignedDistance(hand.data(), object.data(), w, h, &scratch, &sdf);
+  ASSERT_EQ(sdf.size(), std::size_t(w * h));
+  EXPECT_FLOAT_EQ(sdf[std::size_t(10 * w + 10)], 0.5f);   // a corner of the square, inside
+  EXPECT_FLOAT_EQ(sdf[std::size_t(15 * w + 9)], -0.5f);   // just left of it
+  EXPECT_FLOAT_EQ(sdf[std::size_t(15 * w + 14)], 4.5f);   // the hand–object seam is inside
+  EXPECT_FLOAT_EQ(sdf[std::size_t(15 * w + 25)], -5.5f);  // six columns right of it
+  EXPECT_LT(sdf[0], -10.0f);
+}
+
+}  // namespace
+}  // namespace hotrack
