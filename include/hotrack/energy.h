@@ -28,6 +28,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -124,6 +125,11 @@ struct HOTRACK_EXPORT EnergyInputs {
   /// The touch set T (E_c); null with count 0: none.
   const TouchConstraint* touches = nullptr;
   int touch_count = 0;
+  /// The silhouette (SilhouetteTerm): the signed distance, in pixels, of each pixel to the
+  /// boundary of the foreground (hand or object depth), > 0 inside, < 0 outside; width × height
+  /// floats, row-major, in `camera`'s image. Null: the term is off.
+  const float* silhouette_distance_px = nullptr;
+  CameraIntrinsics silhouette_camera;
   /// The constant data–data part of E_a, ∫ M_dh² + ∫ M_do² (dataSelfOverlap). It does not move
   /// the optimum; it makes E_a the true integral (≥ 0) for reporting. Default 0.
   double data_self_overlap = 0;
@@ -279,6 +285,24 @@ class HOTRACK_EXPORT OcclusionTerm final : public EnergyTerm {
                     internal::SceneGradient* gradient) override;
 };
 
+/// E_f (not in the paper): each visible object Gaussian's disc of radius κσ must project inside
+/// the foreground silhouette (hand or object pixels; the hand may hide the object):
+/// Σ_i f_i max(0, κσ_i − s(π(μ_i))·z_i/f)², s the signed distance of EnergyInputs, in mm².
+/// With a fixed f_i, E_a's model–model part is constant for the rigid object, so nothing in E_a
+/// stops visible object Gaussians from hanging over empty space; with one face visible a box
+/// then turns about its long axis to show a wider face (docs/accuracy.md).
+class HOTRACK_EXPORT SilhouetteTerm final : public EnergyTerm {
+ public:
+  /// κ, the fraction of σ that must be inside; default 0.5.
+  explicit SilhouetteTerm(double kappa = 0.5) : kappa_(kappa) {}
+  const char* name() const override { return "silhouette"; }
+  double accumulate(const internal::PosedScene& scene, double weight,
+                    internal::SceneGradient* gradient) override;
+
+ private:
+  double kappa_;
+};
+
 /// The weights of Eq. (3)–(4) and §6, the paper's values as defaults. Each must be finite and
 /// >= 0; 0 leaves a term out.
 struct HOTRACK_EXPORT EnergyWeights {
@@ -287,6 +311,9 @@ struct HOTRACK_EXPORT EnergyWeights {
   double semantic = 3e-7;    ///< w_s, default 3·10⁻⁷
   double contact = 5e-7;     ///< w_c, default 5·10⁻⁷
   double occlusion = 1.0;    ///< w_o, default 1.0
+  /// w_f of the object's silhouette term (SilhouetteTerm, not in the paper), mm⁻²; default
+  /// 0.002 (docs/accuracy.md).
+  double silhouette = 0.002;
   /// ok, or an error naming the field ("weights.semantic = -1: must be finite and >= 0").
   Status validate() const;
 };
@@ -310,6 +337,11 @@ class HOTRACK_EXPORT CombinedEnergy final : public EnergyTerm {
   double accumulate(const internal::PosedScene& scene, double weight,
                     internal::SceneGradient* gradient) override;
 
+  /// Adds `term` with `weight` to the sum (a term of your own: see PoseTerm below). The energy
+  /// owns it from then on and evaluates it on the energy's thread. Errors (nothing added): a null
+  /// term, a weight that is not finite or is < 0; weight 0 is accepted and leaves the term out.
+  Status add(std::unique_ptr<EnergyTerm> term, double weight);
+
   int termCount() const { return static_cast<int>(terms_.size()); }
   const EnergyTerm& term(int i) const { return *terms_[std::size_t(i)]; }
   double termWeight(int i) const { return weights_[std::size_t(i)]; }
@@ -323,6 +355,131 @@ class HOTRACK_EXPORT CombinedEnergy final : public EnergyTerm {
   std::vector<double> weights_;
   std::vector<double> last_values_;
 };
+
+// ---- Terms of your own ----
+//
+// A PoseTerm is an energy term written against the public API. It reads the scene at the pose
+// being evaluated through a PoseTermView (the pose X, the posed hand keypoints and Gaussian
+// centres, the object's Gaussian centres: camera frame, mm) and returns its value and, when
+// asked, its gradient with respect to what it read, through PoseTermGradient: ∂E/∂p of a
+// keypoint or Gaussian centre, ∂E/∂p of a point on the object, or ∂E/∂δ of a parameter
+// directly. The library chains those into ∂E/∂δ of the 32 parameters with the kinematic
+// Jacobians, so a term never handles a Jacobian. Check a term's gradient with checkGradient
+// (gradient_check.h); add it to the tracker with Tracker::addEnergyTerm or to an energy with
+// CombinedEnergy::add. docs/api.md has a worked example.
+//
+//   // E = (max(0, h − n·p + d))²: keeps the wrist (p) at least h mm above the plane n·x = d.
+//   class WristAbovePlane final : public hotrack::PoseTerm {
+//    public:
+//     const char* name() const override { return "wrist_above_plane"; }
+//     double energy(const hotrack::PoseTermView& scene,
+//                   hotrack::PoseTermGradient* gradient) override {
+//       const Eigen::Vector3d& p = scene.keypoint(hotrack::HandKeypoint::kWrist);
+//       const double below = std::max(0.0, h_ - (n_.dot(p) - d_));
+//       if (gradient) gradient->addKeypoint(hotrack::HandKeypoint::kWrist, -2.0 * below * n_);
+//       return below * below;
+//     }
+//     ...
+//   };
+//
+// The value's unit is the user's; it is weighted like the built-in priors (the tracker's E_a is
+// normalised, about 0–1, so a term of order 1 at the deviation that matters needs weight ~1).
+// Like every EnergyTerm, a PoseTerm object is used from one thread at a time: the tracker makes
+// one per objective and proposal from a factory (Tracker::addEnergyTerm).
+
+/// What a PoseTerm reads: the scene at the pose being evaluated, read-only. Valid only during
+/// the PoseTerm::energy call it is passed to.
+class HOTRACK_EXPORT PoseTermView {
+ public:
+  /// The frame's fixed inputs: the models, the data mixtures, X_{t−1} (previous) and X_{t−2}
+  /// (before_previous), visibility, the touch set.
+  const EnergyInputs& inputs() const;
+  /// X, the pose being evaluated.
+  const ScenePose& pose() const;
+  const HandModel& handModel() const;
+  /// The posed hand at X: 21 keypoints, 30 Gaussians (centre, sigma) and 16 bone frames, camera
+  /// frame, mm.
+  const HandKinematics& hand() const;
+  /// hand().keypoints[k]. Precondition: k is a HandKeypoint (0–20).
+  const Eigen::Vector3d& keypoint(HandKeypoint k) const;
+  /// The object's Gaussian centres at X, camera frame, mm, in the object model's order; empty
+  /// when the scene has no object.
+  const std::vector<Eigen::Vector3d>& objectMeans() const;
+  bool hasObject() const;
+
+ private:
+  friend class PoseTerm;
+  explicit PoseTermView(const internal::PosedScene* scene) : scene_(scene) {}
+  const internal::PosedScene* scene_;
+};
+
+/// Where a PoseTerm puts ∂E/∂(what it read). Every add is summed with the others; the library
+/// maps them onto the 32 parameters. Each add checks its arguments: an index out of range or a
+/// value that is not finite is an invalid-argument error naming it, nothing is added, and the
+/// evaluation fails with that error (PoseTerm::evaluate, lastStatus()).
+class HOTRACK_EXPORT PoseTermGradient {
+ public:
+  /// ∂E/∂δ_param directly, param 0–31 in the order of ScenePose::applyIncrement (hand DOFs
+  /// 0–25, then the object's translation and rotation increment 26–31): for a term of the
+  /// parameters themselves (a joint angle, the hand's or object's translation).
+  Status addParam(int param, double d_energy);
+  /// ∂E/∂p of keypoint k's position (camera frame; E's unit per mm).
+  Status addKeypoint(HandKeypoint k, const Eigen::Vector3d& d_energy);
+  /// ∂E/∂μ of hand Gaussian g's centre (0–29, hand().gaussians).
+  Status addHandGaussian(int g, const Eigen::Vector3d& d_energy);
+  /// ∂E/∂μ of object Gaussian g's centre (0 to objectMeans().size() − 1).
+  Status addObjectGaussian(int g, const Eigen::Vector3d& d_energy);
+  /// ∂E/∂p of a point p rigidly attached to the object, given in the camera frame at X (e.g. a
+  /// corner from ObjectModel::cornersInCamera, or the origin pose().object.translation).
+  Status addObjectPoint(const Eigen::Vector3d& point, const Eigen::Vector3d& d_energy);
+  /// The first error of an add in this evaluation (ok when none).
+  const Status& status() const { return status_; }
+
+ private:
+  friend class PoseTerm;
+  PoseTermGradient(const internal::PosedScene* scene, internal::SceneGradient* out, double weight)
+      : scene_(scene), out_(out), weight_(weight) {}
+  Status fail(Status error);
+
+  const internal::PosedScene* scene_;
+  internal::SceneGradient* out_;
+  double weight_;
+  Status status_;
+};
+
+/// The base of a term of your own: implement name() and energy(). The library calls energy()
+/// once per evaluation, with a gradient sink when the gradient is wanted (null otherwise).
+class HOTRACK_EXPORT PoseTerm : public EnergyTerm {
+ public:
+  /// E at scene.pose(); when `gradient` is not null, add ∂E/∂(what was read) into it. The
+  /// gradient must be that of the returned value (the optimiser follows it; checkGradient
+  /// checks it). A value that is not finite fails the evaluation. The tracker calls it dozens of
+  /// times per frame and proposal: keep it cheap and free of heap allocation.
+  virtual double energy(const PoseTermView& scene, PoseTermGradient* gradient) = 0;
+
+  /// Like EnergyTerm::evaluate, but a problem of the term itself (a non-finite value, a bad add)
+  /// is returned as an error (lastStatus()) instead of a NaN value.
+  Status evaluate(const EnergyInputs& inputs, const ScenePose& pose, double* value,
+                  double* gradient);
+
+  /// The bridge for CombinedEnergy and the library: calls energy() and adds weight · its
+  /// gradient. On a problem of the term it records lastStatus() and returns NaN (and writes NaN
+  /// into the gradient) so that every caller (optimiser, checkGradient, tracker) fails.
+  double accumulate(const internal::PosedScene& scene, double weight,
+                    internal::SceneGradient* gradient) final;
+
+  /// ok, or what went wrong in the last evaluation ("pose term 'x': the value is not finite").
+  const Status& lastStatus() const { return last_status_; }
+
+ protected:
+  PoseTerm();
+
+ private:
+  Status last_status_;
+};
+
+/// Makes one new term per call: how the tracker gets a term object per objective and thread.
+using EnergyTermFactory = std::function<std::unique_ptr<EnergyTerm>()>;
 
 }  // namespace HOTRACK_ABI_NAMESPACE
 }  // namespace hotrack

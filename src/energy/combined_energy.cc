@@ -1,5 +1,8 @@
-// E_align, E_label and E_val (Eq. 3, Eq. 4, §6) as weighted sums of the terms.
+// E_align, E_label and E_val (Eq. 3, Eq. 4, §6) as weighted sums of the terms, and the terms a
+// user adds to them (add).
+#include <cmath>
 #include <memory>
+#include <string>
 
 #include "energy/posed_scene.h"
 #include "hotrack/energy.h"
@@ -31,8 +34,23 @@ Expected<std::unique_ptr<CombinedEnergy>> CombinedEnergy::create(EnergyKind kind
     add(std::make_unique<ContactTerm>(), weights.contact);
     add(std::make_unique<OcclusionTerm>(), weights.occlusion);
   }
+  // Both proposals, not E_val: the selection compares data fits (§6).
+  if (kind != EnergyKind::kVal) add(std::make_unique<SilhouetteTerm>(), weights.silhouette);
   e->last_values_.assign(e->terms_.size(), 0.0);
   return e;
+}
+
+Status CombinedEnergy::add(std::unique_ptr<EnergyTerm> term, double weight) {
+  if (term == nullptr) return invalidArgument(std::string(name()) + ".add: the term is null");
+  if (!(std::isfinite(weight) && weight >= 0.0)) {
+    return invalidArgument(std::string(name()) + ".add: weight of '" + term->name() +
+                           "' = " + std::to_string(weight) + ": must be finite and >= 0");
+  }
+  if (weight == 0.0) return Status();  // as in create(): a term with weight 0 is left out
+  terms_.push_back(std::move(term));
+  weights_.push_back(weight);
+  last_values_.push_back(0.0);
+  return Status();
 }
 
 const char* CombinedEnergy::name() const {
