@@ -149,22 +149,26 @@ struct Config {
   BenchmarkSequence kind = BenchmarkSequence::kRotate;
   bool two_threads = true;
   OptimizerKind optimizer = OptimizerKind::kGradientDescent;
+  bool oracle = false;  // the sequence's labels instead of the shipped forests
 };
 
 // A tracker as `hotrack track` builds one for the sequence: its options, the box model and the
-// oracle part labels.
+// shipped forests (or the oracle part labels).
 Expected<std::unique_ptr<Tracker>> makeTracker(const SequenceData& data, const Config& config) {
   TrackerOptions options = TrackerOptions::forSequence(data.info);
   options.two_threads = config.two_threads;
   options.optimizer.kind = config.optimizer;
+  if (config.oracle) options.part_classifier = PartClassifierChoice::kNone;
   auto tracker = Tracker::create(options);
   if (!tracker) return tracker.status();
   auto object = ObjectModel::fromShape(data.info.object);
   if (!object) return object.status().withContext("object model");
   (*tracker)->setObjectModel(*object);
-  auto oracle = OracleLabelClassifier::fromSequence(data.dir);
-  if (!oracle) return oracle.status();
-  (*tracker)->setPartClassifier(std::shared_ptr<PartClassifier>(std::move(*oracle)));
+  if (config.oracle) {
+    auto oracle = OracleLabelClassifier::fromSequence(data.dir);
+    if (!oracle) return oracle.status();
+    (*tracker)->setPartClassifier(std::shared_ptr<PartClassifier>(std::move(*oracle)));
+  }
   return tracker;
 }
 
@@ -247,7 +251,7 @@ void setStageCounters(benchmark::State& state, const std::vector<StageTimes>& ti
 
 std::string configKey(const Config& c) {
   return std::string(benchmarkSequenceName(c.kind)) + "/" + (c.two_threads ? "2" : "1") + "/" +
-         (c.optimizer == OptimizerKind::kLbfgs ? "lbfgs" : "gd");
+         (c.optimizer == OptimizerKind::kLbfgs ? "lbfgs" : "gd") + (c.oracle ? "/oracle" : "");
 }
 
 void BM_Track(benchmark::State& state, Config config) {
@@ -350,6 +354,12 @@ void registerAll() {
             ->MeasureProcessCPUTime();
       }
     }
+    // The oracle's labels instead of the forests: what the classifier costs and changes.
+    const Config oracle{kind, true, OptimizerKind::kGradientDescent, true};
+    benchmark::RegisterBenchmark(("BM_Track/" + configKey(oracle)).c_str(), BM_Track, oracle)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->MeasureProcessCPUTime();
   }
   for (BenchmarkSequence kind : kSequences) {
     benchmark::RegisterBenchmark(

@@ -4,7 +4,7 @@ include(CMakePackageConfigHelpers)
 
 # Library modules: one folder each. A module's sources are every .cc file in it,
 # so adding a file to a module needs no edit here.
-set(HOTRACK_MODULES core io eval model gmm segmentation sim energy optim classify tracker)
+set(HOTRACK_MODULES core io eval model gmm segmentation sim energy optim classify forest tracker)
 set(HOTRACK_SOURCES "")
 foreach(module IN LISTS HOTRACK_MODULES)
   file(GLOB _module_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cc")
@@ -19,7 +19,10 @@ set_target_properties(hotrack_objects PROPERTIES
   POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
-target_compile_definitions(hotrack_objects PRIVATE hotrack_EXPORTS)
+target_compile_definitions(hotrack_objects PRIVATE hotrack_EXPORTS
+  # Where the shipped forests are found (src/forest/forest_classifier.cc).
+  HOTRACK_INSTALLED_FOREST_DIR="${CMAKE_INSTALL_FULL_DATADIR}/hotrack/forest"
+  HOTRACK_SOURCE_FOREST_DIR="${PROJECT_SOURCE_DIR}/models/forest")
 target_include_directories(hotrack_objects
   PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
@@ -83,6 +86,11 @@ install(TARGETS hotrack EXPORT hotrackTargets
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/hotrack DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${PROJECT_BINARY_DIR}/include/hotrack/export.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hotrack)
+# The trained forests (docs/forest.md), found at run time next to the library.
+if(EXISTS ${PROJECT_SOURCE_DIR}/models/forest)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/forest/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hotrack/forest
+    FILES_MATCHING PATTERN "*.htf" PATTERN "*.md")
+endif()
 install(EXPORT hotrackTargets
   NAMESPACE hotrack::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hotrack)

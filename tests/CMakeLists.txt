@@ -29,7 +29,7 @@ target_compile_definitions(hotrack_test_support PUBLIC
   HOTRACK_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}"
   HOTRACK_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-foreach(module core io eval model gmm segmentation sim energy optim classify tracker cli)
+foreach(module core io eval model gmm segmentation sim energy optim classify forest tracker cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -37,6 +37,9 @@ struct HOTRACK_EXPORT PartClassifierInput {
   DepthMmView hand_depth;
   /// The region of interest (SegmentedFrame::roi()); only pixels inside it are classified.
   PixelRect roi;
+  /// 255 at the object's pixels, 0 elsewhere (SegmentedFrame::objectMask()), frame size; null
+  /// (default) when there is no object. Classifiers label these pixels "object".
+  const std::uint8_t* object_mask = nullptr;
   CameraIntrinsics camera;  ///< of the frame; its size must be the frame's
   /// The frame's number in its sequence; -1 (default): frame.index.
   std::int64_t frame_index = -1;

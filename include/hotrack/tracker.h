@@ -24,6 +24,7 @@
 #include "hotrack/camera.h"
 #include "hotrack/energy.h"
 #include "hotrack/export.h"
+#include "hotrack/forest_classifier.h"
 #include "hotrack/frame.h"
 #include "hotrack/hand_model.h"
 #include "hotrack/input_pipeline.h"
@@ -68,6 +69,9 @@ inline EnergyOptions trackerEnergyDefaults() {
   return o;
 }
 
+/// Which part classifier Tracker::create makes.
+enum class PartClassifierChoice { kForest, kNone };
+
 struct HOTRACK_EXPORT TrackerOptions {
   /// The depth camera; required (validated: size and intrinsics > 0).
   CameraIntrinsics camera;
@@ -97,6 +101,11 @@ struct HOTRACK_EXPORT TrackerOptions {
   /// Consecutive poorly explained frames after which tracking is lost and the next frame
   /// re-initialises; 1 to 1000, default 5.
   int lost_frames = 5;
+  /// The part classifier create() makes: kForest (default) loads the shipped forests (§3) with
+  /// `forest` (its hand_side is taken from hand_side above); kNone makes none (E_s then has no
+  /// labels unless setPartClassifier gives a classifier, e.g. the oracle).
+  PartClassifierChoice part_classifier = PartClassifierChoice::kForest;
+  ForestClassifierOptions forest;
   /// The defaults for a recorded sequence: its camera, hand side and scale, and the object's
   /// colour range when sequence.yaml gives one.
   static TrackerOptions forSequence(const SequenceInfo& info);
@@ -157,6 +166,18 @@ struct HOTRACK_EXPORT TrackResult {
   StageTimes ms;
 };
 
+/// Which of the tracker's energies a term added with Tracker::addEnergyTerm joins.
+struct EnergyTermPlacement {
+  bool align = true;  ///< E_align (Eq. 3), proposal 0's objective; default true
+  bool label = true;  ///< E_label (Eq. 4), proposal 1's objective; default true
+  /// E_val (§6), the selection between the proposals (Eq. 2); default true.
+  bool val = true;
+  /// The automatic initialisation's energies too (its E_label search and E_val ranking); default
+  /// false: there the previous poses are the candidate itself, and a term that needs history
+  /// (X_{t−1}) would mislead the search.
+  bool initialise = false;
+};
+
 /// The tracker. Not copyable; one per camera stream; track() from one thread at a time.
 class HOTRACK_EXPORT Tracker {
  public:
@@ -185,6 +206,16 @@ class HOTRACK_EXPORT Tracker {
   /// The part classifier for E_s (§3); null: none (hand data keep kDataLabelHand and E_s only
   /// separates hand from object). The tracker keeps it alive.
   void setPartClassifier(std::shared_ptr<PartClassifier> classifier);
+  /// Adds a term of your own (a PoseTerm, energy.h) with `weight` to the energies `where` says;
+  /// it stays for the tracker's life (reset and new models keep it). `factory` is called here,
+  /// once per energy that gets the term (up to six times), never later: the two proposals run on
+  /// two threads, so each gets its own objects; state the objects share must be thread-safe.
+  /// The term's value is included in the reported align, label and val energies it joins.
+  /// Errors (nothing added, the tracker unchanged and usable): a null factory or one that
+  /// returns null, a weight that is not finite or is < 0, a placement that selects nothing.
+  /// Weight 0 is accepted and adds nothing. Not while track() runs.
+  Status addEnergyTerm(const EnergyTermFactory& factory, double weight,
+                       const EnergyTermPlacement& where = {});
 
   const TrackerOptions& options() const;
   const HandModel& handModel() const;

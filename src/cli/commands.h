@@ -17,5 +17,7 @@ Command addSynthCommand(CLI::App& app);
 Command addModelCommand(CLI::App& app);
 Command addEvalCommand(CLI::App& app);
 Command addTrackCommand(CLI::App& app);
+Command addEvalForestCommand(CLI::App& app);
+Command addTrainForestCommand(CLI::App& app);
 
 }  // namespace hotrack_cli

@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   add(hotrack_cli::addModelCommand(app));
   add(hotrack_cli::addTrackCommand(app));
   add(hotrack_cli::addEvalCommand(app));
+  add(hotrack_cli::addEvalForestCommand(app));
+  add(hotrack_cli::addTrainForestCommand(app));
 
   try {
     app.parse(argc, argv);

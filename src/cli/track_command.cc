@@ -31,7 +31,9 @@ namespace fs = std::filesystem;
 struct TrackCliOptions {
   std::string sequence;
   std::string out;
-  std::string labels = "auto";
+  std::string labels = "forest";
+  std::string forest_dir;
+  bool no_viewpoint_selection = false;
   int overlay_every = 1;
   std::string video;
   int frames = 0;
@@ -47,6 +49,7 @@ struct TrackCliOptions {
   bool data_only = false;
   bool quiet = false;
   bool init_from_truth = false;
+  bool truth_every_frame = false;
   bool raw_alignment = false;
   std::vector<std::string> weights;
 };
@@ -105,6 +108,16 @@ std::string frameName(std::int64_t index) {
 
 // Applies the command line's choices to the tracker options; an error names the flag.
 hotrack::Status applyFlags(const TrackCliOptions& o, hotrack::TrackerOptions* options) {
+  if (o.labels == "forest" || o.labels == "auto") {
+    options->part_classifier = hotrack::PartClassifierChoice::kForest;
+    options->forest.model_dir = o.forest_dir;
+    options->forest.viewpoint_selection = !o.no_viewpoint_selection;
+    options->forest.threads = o.threads;
+  } else if (o.labels == "oracle" || o.labels == "none") {
+    options->part_classifier = hotrack::PartClassifierChoice::kNone;
+  } else {
+    return hotrack::invalidArgument("--labels " + o.labels + ": must be forest, oracle or none");
+  }
   if (o.proposals == "both") {
     options->proposals = hotrack::ProposalMode::kBoth;
   } else if (o.proposals == "align") {
@@ -138,10 +151,11 @@ hotrack::Status applyFlags(const TrackCliOptions& o, hotrack::TrackerOptions* op
     if (key == "semantic") target = &options->weights.semantic;
     if (key == "contact") target = &options->weights.contact;
     if (key == "occlusion") target = &options->weights.occlusion;
+    if (key == "silhouette") target = &options->weights.silhouette;
     if (eq == std::string::npos || target == nullptr)
       return hotrack::invalidArgument("--weight " + w +
                                       ": must be NAME=VALUE with NAME limits, temporal, "
-                                      "semantic, contact or occlusion");
+                                      "semantic, contact, occlusion or silhouette");
     try {
       *target = std::stod(w.substr(eq + 1));
     } catch (const std::exception&) {
@@ -154,24 +168,25 @@ hotrack::Status applyFlags(const TrackCliOptions& o, hotrack::TrackerOptions* op
   if (o.no_contact) options->weights.contact = 0;
   if (o.no_temporal) options->weights.temporal = 0;
   if (o.data_only) {
-    options->weights = hotrack::EnergyWeights{0, 0, 0, 0, 0};
+    options->weights = hotrack::EnergyWeights{0, 0, 0, 0, 0, 0};
     options->proposals = hotrack::ProposalMode::kAlignOnly;
   }
   return options->validate();
 }
 
-// The first frame's pose from the synthetic ground truth's extra columns (synth.h).
+// Row `row` (the first frame: 0) of the synthetic ground truth's extra columns (synth.h) as
+// the tracker's pose.
 hotrack::Status startFromTruth(const hotrack::ImageSequenceSource& source,
-                               hotrack::Tracker* tracker) {
+                               hotrack::Tracker* tracker, std::size_t row = 0) {
   auto truth = source.readGroundTruth();
   if (!truth) return truth.status();
   const std::vector<std::string> names = hotrack::benchmarkExtraColumns();
-  if (truth->rows.empty() || truth->extra_columns != names)
+  if (truth->rows.size() <= row || truth->extra_columns != names)
     return hotrack::invalidArgument(
         "--init-from-groundtruth: groundtruth.csv has no hand_* / object_* pose columns");
-  const auto& extra = truth->rows.front().extra;
+  const auto& extra = truth->rows[row].extra;
   for (const auto& v : extra)
-    if (!v) return hotrack::invalidArgument("--init-from-groundtruth: the first pose is empty");
+    if (!v) return hotrack::invalidArgument("--init-from-groundtruth: the pose is empty");
   std::array<double, hotrack::kHandNumDofs> hand{};
   for (int i = 0; i < hotrack::kHandNumDofs; ++i) hand[std::size_t(i)] = *extra[std::size_t(i)];
   hotrack::ScenePose pose;
@@ -198,18 +213,16 @@ int run(const TrackCliOptions& o) {
     object = std::move(model).value();
     (*tracker)->setObjectModel(object);
   }
-  const bool want_labels = o.labels == "oracle" || (o.labels == "auto" && (*source)->hasLabels());
-  if (o.labels != "auto" && o.labels != "oracle" && o.labels != "none")
-    return fail("--labels " + o.labels + ": must be auto, oracle or none");
-  std::string classifier_name = "none";
-  if (want_labels) {
+  std::string classifier_name =
+      options.part_classifier == hotrack::PartClassifierChoice::kForest ? "forest" : "none";
+  if (o.labels == "oracle") {
     auto oracle = hotrack::OracleLabelClassifier::fromSequence(o.sequence);
     if (!oracle) return fail(oracle.status());
     (*tracker)->setPartClassifier(std::shared_ptr<hotrack::PartClassifier>(std::move(*oracle)));
     classifier_name = "oracle";
   }
 
-  if (o.init_from_truth) {
+  if (o.init_from_truth || o.truth_every_frame) {
     status = startFromTruth(**source, tracker->get());
     if (!status.ok()) return fail(status);
   }
@@ -245,6 +258,10 @@ int run(const TrackCliOptions& o) {
     status = (*source)->next(&frame);
     if (status.code() == hotrack::StatusCode::kEndOfStream) break;
     if (!status.ok()) return fail(status);
+    if (o.truth_every_frame && i > 0) {
+      status = startFromTruth(**source, tracker->get(), std::size_t(i));
+      if (!status.ok()) return fail(status);
+    }
     status = (*tracker)->track(frame.view(), &result);
     if (!status.ok()) return fail(status.withContext("frame " + std::to_string(i)));
     const char* status_name = hotrack::trackStatusName(result.status);
@@ -362,8 +379,13 @@ Command addTrackCommand(CLI::App& app) {
       ->required();
   sub->add_option("--out", o->out, "Output directory")->required();
   sub->add_option("--labels", o->labels,
-                  "Part labels for E_s: auto (the sequence's labels/ if present), oracle, none")
+                  "Part labels for E_s: forest (the shipped forests; auto is the same), oracle "
+                  "(the sequence's labels/), none")
       ->capture_default_str();
+  sub->add_option("--forest", o->forest_dir,
+                  "Forest directory (hand_arm.htf, parts_*.htf); default: the shipped forests");
+  sub->add_flag("--no-viewpoint-selection", o->no_viewpoint_selection,
+                "One part forest for every viewpoint (parts_any.htf): an ablation");
   sub->add_option("--overlay-every", o->overlay_every,
                   "Write overlay pictures of every N-th frame; 0: none")
       ->capture_default_str()
@@ -397,6 +419,9 @@ Command addTrackCommand(CLI::App& app) {
   sub->add_flag("--init-from-groundtruth", o->init_from_truth,
                 "Ablation: start from the ground-truth pose of the first frame (the synthetic "
                 "sequences' hand_* and object_* columns) instead of initialising automatically");
+  sub->add_flag("--truth-every-frame", o->truth_every_frame,
+                "Analysis: start every frame from its ground-truth pose (implies "
+                "--init-from-groundtruth): the error of one frame's optimisation alone, no drift");
   return [o] { return run(*o); };
 }
 

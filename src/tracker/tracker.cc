@@ -8,9 +8,13 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "tracker/initialise.h"
 #include "tracker/proposal_worker.h"
+#include "tracker/silhouette.h"
 
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {
@@ -39,6 +43,14 @@ struct Proposal {
   ProposalEnergies energies;
   double similarity = 0;  // cosine of data and model mixtures at the optimum
   Status status;
+  // Terms added with Tracker::addEnergyTerm: this proposal's own objects, evaluated at its
+  // optimum for the reported energies (the objective holds another object of each).
+  struct UserTerm {
+    std::unique_ptr<EnergyTerm> term;
+    double weight = 0;
+    EnergyTermPlacement where;
+  };
+  std::vector<UserTerm> user_terms;
 
   explicit Proposal(const EnergyOptions& options) : alignment(options), semantic(options) {}
 };
@@ -57,6 +69,8 @@ struct Tracker::Impl {
   TouchSet touches;
   HandKinematics kinematics;
   std::vector<IsotropicGaussian> object_gaussians;
+  std::vector<float> silhouette;  // signed distance to the foreground's boundary, px
+  std::vector<float> silhouette_scratch;
 
   std::unique_ptr<Proposal> proposals[2];
   std::unique_ptr<CombinedEnergy> init_search, init_val;
@@ -79,6 +93,10 @@ struct Tracker::Impl {
 };
 
 Status Tracker::Impl::build() {
+  // The silhouette's buffers for the whole image, so that no frame allocates them.
+  const std::size_t pixels = std::size_t(options.camera.width) * std::size_t(options.camera.height);
+  silhouette.reserve(pixels);
+  silhouette_scratch.reserve(pixels);
   for (int k = 0; k < 2; ++k) {
     proposals[k] = std::make_unique<Proposal>(options.energy);
     auto objective = CombinedEnergy::create(k == 0 ? EnergyKind::kAlign : EnergyKind::kLabel,
@@ -131,11 +149,28 @@ void Tracker::Impl::fillInitWorkspace(internal::InitWorkspace* ws, double self_o
   ws->object_gaussians = &object_gaussians;
 }
 
+namespace {
+
+// The error a PoseTerm of the user recorded: it says more than the optimiser's "not finite".
+Status userTermError(const CombinedEnergy& energy) {
+  for (int i = 0; i < energy.termCount(); ++i) {
+    const auto* term = dynamic_cast<const PoseTerm*>(&energy.term(i));
+    if (term != nullptr && !term->lastStatus().ok()) return term->lastStatus();
+  }
+  return Status();
+}
+
+}  // namespace
+
 void Tracker::Impl::runProposal(int k) {
   Proposal& p = *proposals[k];
   p.pose = previous;
   p.status = p.optimizer->minimize(*p.objective, inputs, &p.pose, &p.report);
-  if (!p.status.ok()) return;
+  if (!p.status.ok()) {
+    const Status user = userTermError(*p.objective);
+    if (!user.ok()) p.status = user;
+    return;
+  }
   fillEnergies(p);
 }
 
@@ -162,6 +197,20 @@ void Tracker::Impl::fillEnergies(Proposal& p) {
             w.contact * e.contact + w.occlusion * e.occlusion;
   e.label = e.alignment + w.semantic * e.semantic + w.limits * e.joint_limits;
   e.val = e.alignment + w.limits * e.joint_limits;
+  for (Proposal::UserTerm& u : p.user_terms) {
+    auto* pose_term = dynamic_cast<PoseTerm*>(u.term.get());
+    double v = 0;
+    Status s = pose_term ? pose_term->evaluate(inputs, p.pose, &v, nullptr)
+                         : u.term->evaluate(inputs, p.pose, &v, nullptr);
+    if (s.ok() && !std::isfinite(v)) {
+      s = Status(StatusCode::kInvalidArgument,
+                 std::string("energy term '") + u.term->name() + "': the value is not finite");
+    }
+    if (!s.ok() && p.status.ok()) p.status = s;
+    if (u.where.align) e.align += u.weight * v;
+    if (u.where.label) e.label += u.weight * v;
+    if (u.where.val) e.val += u.weight * v;
+  }
   e.evaluations = p.report.evaluations;
 }
 
@@ -202,6 +251,7 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
     in.frame = frame;
     in.hand_depth = DepthMmView{input.segmented().handDepthMm(), camera.width, camera.height};
     in.roi = input.segmented().roi();
+    in.object_mask = input.segmented().objectMask();
     in.camera = camera;
     if (initialised) in.previous_hand_rotation = previous.hand.rotation;
     HOTRACK_RETURN_IF_ERROR(classifier->classify(in, &histograms).withContext("classifier"));
@@ -277,6 +327,13 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
   inputs.touches = touches.constraints().data();
   inputs.touch_count = static_cast<int>(touches.constraints().size());
   inputs.data_self_overlap = self_overlap;
+  if (has_object && options.weights.silhouette > 0) {
+    internal::foregroundSignedDistance(input.segmented().handDepthMm(),
+                                       input.segmented().objectDepthMm(), camera.width,
+                                       camera.height, &silhouette_scratch, &silhouette);
+    inputs.silhouette_distance_px = silhouette.data();
+    inputs.silhouette_camera = camera;
+  }
   result->touches = inputs.touch_count;
   result->ms.visibility = msSince(t);
 
@@ -343,6 +400,13 @@ Expected<std::unique_ptr<Tracker>> Tracker::create(const TrackerOptions& options
   HOTRACK_RETURN_IF_ERROR(model.status());
   impl->hand_model = *model;
   HOTRACK_RETURN_IF_ERROR(impl->build());
+  if (options.part_classifier == PartClassifierChoice::kForest) {
+    ForestClassifierOptions forest = options.forest;
+    forest.hand_side = options.hand_side;
+    auto classifier = ForestClassifier::load(forest);
+    if (!classifier) return classifier.status().withContext("tracker.forest");
+    impl->classifier = std::move(*classifier);
+  }
   return std::unique_ptr<Tracker>(new Tracker(std::move(impl)));
 }
 
@@ -386,6 +450,44 @@ void Tracker::setObjectModel(const ObjectModel& model) {
 
 void Tracker::setPartClassifier(std::shared_ptr<PartClassifier> classifier) {
   impl_->classifier = std::move(classifier);
+}
+
+Status Tracker::addEnergyTerm(const EnergyTermFactory& factory, double weight,
+                              const EnergyTermPlacement& where) {
+  if (!factory) return invalidArgument("addEnergyTerm: the factory is empty");
+  if (!(std::isfinite(weight) && weight >= 0.0)) {
+    return invalidArgument("addEnergyTerm: weight = " + std::to_string(weight) +
+                           ": must be finite and >= 0");
+  }
+  const bool tracking = where.align || where.label || where.val;
+  if (!tracking && !where.initialise) {
+    return invalidArgument("addEnergyTerm: the placement selects no energy");
+  }
+  if (weight == 0.0) return Status();
+  Impl& m = *impl_;
+  // Every object is made before any is added: a factory that fails leaves the tracker unchanged.
+  std::vector<std::pair<CombinedEnergy*, std::unique_ptr<EnergyTerm>>> made;
+  if (where.align) made.emplace_back(m.proposals[0]->objective.get(), nullptr);
+  if (where.label) made.emplace_back(m.proposals[1]->objective.get(), nullptr);
+  if (where.initialise) {
+    made.emplace_back(m.init_search.get(), nullptr);
+    made.emplace_back(m.init_val.get(), nullptr);
+  }
+  if (tracking) made.emplace_back(nullptr, nullptr);  // the proposals' report objects
+  if (tracking) made.emplace_back(nullptr, nullptr);
+  for (auto& slot : made) {
+    slot.second = factory();
+    if (slot.second == nullptr) return invalidArgument("addEnergyTerm: the factory returned null");
+  }
+  int report = 0;
+  for (auto& slot : made) {
+    if (slot.first != nullptr) {
+      HOTRACK_RETURN_IF_ERROR(slot.first->add(std::move(slot.second), weight));
+    } else {
+      m.proposals[report++]->user_terms.push_back({std::move(slot.second), weight, where});
+    }
+  }
+  return Status();
 }
 
 const TrackerOptions& Tracker::options() const { return impl_->options; }

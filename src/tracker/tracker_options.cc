@@ -60,7 +60,12 @@ Status TrackerOptions::validate() const {
   if (!(lost_confidence >= 0.0 && lost_confidence <= 1.0)) {
     return fieldError("tracker.lost_confidence", lost_confidence, "must be in [0, 1]");
   }
-  return checkIntRange("tracker.lost_frames", lost_frames, 1, 1000);
+  HOTRACK_RETURN_IF_ERROR(checkIntRange("tracker.lost_frames", lost_frames, 1, 1000));
+  if (part_classifier != PartClassifierChoice::kForest &&
+      part_classifier != PartClassifierChoice::kNone) {
+    return invalidArgument("tracker.part_classifier: unknown value");
+  }
+  return forest.validate();
 }
 
 const char* trackStatusName(TrackStatus status) {

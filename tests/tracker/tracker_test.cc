@@ -315,9 +315,33 @@ TEST(TrackerModels, ResetMakesTheNextFrameInitialise) {
   EXPECT_EQ(r.status, TrackStatus::kInitialised);
 }
 
-TEST(TrackerModels, TheOracleClassifierFeedsTheSemanticTerm) {
+TEST(TrackerModels, TheShippedForestIsTheDefaultClassifier) {
   const GeneratedSequence& s = rotateSequence();
   std::unique_ptr<Tracker> tracker = trackerFor(s, TrackerOptions::forSequence(s.info));
+  ASSERT_NE(tracker, nullptr);
+  EXPECT_TRUE(tracker->setPose(s.truePose(4)).ok());
+  TrackResult r;
+  EXPECT_TRUE(tracker->track(s.frames[4].view(), &r).ok());
+  EXPECT_EQ(r.status, TrackStatus::kTracked);
+  EXPECT_GT(r.ms.classify, 0.0);
+  EXPECT_NE(r.proposals[1].semantic, 0.0);
+}
+
+TEST(TrackerModels, AMissingForestIsAnErrorOfCreate) {
+  const GeneratedSequence& s = rotateSequence();
+  TrackerOptions options = TrackerOptions::forSequence(s.info);
+  options.forest.model_dir = s.dir.path() + "/no_forests_here";
+  auto tracker = Tracker::create(options);
+  ASSERT_FALSE(tracker.ok());
+  EXPECT_NE(tracker.status().message().find("no_forests_here"), std::string::npos);
+  EXPECT_NE(tracker.status().toString().find("tracker.forest"), std::string::npos);
+}
+
+TEST(TrackerModels, TheOracleClassifierFeedsTheSemanticTerm) {
+  const GeneratedSequence& s = rotateSequence();
+  TrackerOptions options = TrackerOptions::forSequence(s.info);
+  options.part_classifier = PartClassifierChoice::kNone;  // start without labels
+  std::unique_ptr<Tracker> tracker = trackerFor(s, options);
   ASSERT_NE(tracker, nullptr);
   auto run = [&] {
     EXPECT_TRUE(tracker->setPose(s.truePose(4)).ok());

@@ -1,0 +1,226 @@
+// The two-layer classifier on hand-made forests whose answers are known: how the layers
+// combine, viewpoint selection, mirroring for a left hand, object pixels, and load errors.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "forest/forest.h"
+#include "forest/forest_io.h"
+#include "hotrack/forest_classifier.h"
+#include "support/test_support.h"
+
+namespace hotrack {
+namespace {
+
+using internal::DecisionTree;
+using internal::Forest;
+using internal::ForestLayer;
+
+// One leaf with distribution `probs`.
+DecisionTree constantTree(const std::vector<float>& probs) {
+  DecisionTree t;
+  t.ux = t.uy = t.vx = t.vy = t.threshold = {0.0f};
+  t.child = {-1};
+  t.leaf_probs = probs;
+  return t;
+}
+
+// A stump on D(x + u/d) − d: left leaf `below`, right leaf `above`.
+DecisionTree stump(float ux, float threshold, const std::vector<float>& below,
+                   const std::vector<float>& above) {
+  DecisionTree t;
+  t.ux = {ux, 0, 0};
+  t.uy = t.vx = t.vy = {0, 0, 0};
+  t.threshold = {threshold, 0, 0};
+  t.child = {1, -1, -2};
+  t.leaf_probs = below;
+  t.leaf_probs.insert(t.leaf_probs.end(), above.begin(), above.end());
+  return t;
+}
+
+Forest forestOf(ForestLayer layer, int viewpoint, DecisionTree tree) {
+  Forest f;
+  f.layer = layer;
+  f.viewpoint = viewpoint;
+  f.trees = {std::move(tree)};
+  return f;
+}
+
+std::vector<float> partOnly(int part /* 1 … 6 */) {
+  std::vector<float> p(internal::kPartClasses, 0.0f);
+  p[std::size_t(part)] = 1.0f;
+  return p;
+}
+
+const char* const kFiles[] = {"parts_front.htf", "parts_back.htf", "parts_thumb.htf",
+                              "parts_little.htf", "parts_any.htf"};
+
+// hand_arm: always hand (0.8) / arm (0.2); parts_<v>: always part v + 1 (front → palm, back →
+// thumb, thumb side → index, little side → middle), parts_any → ring.
+void writeForests(const std::string& dir, const DecisionTree& hand_arm) {
+  ASSERT_TRUE(internal::saveForest(forestOf(ForestLayer::kHandArm, -1, hand_arm),
+                                   dir + "/hand_arm.htf")
+                  .ok());
+  for (int slot = 0; slot < 5; ++slot) {
+    const int viewpoint = slot == 4 ? -1 : slot;
+    const int part = slot == 4 ? 5 : slot + 1;
+    ASSERT_TRUE(internal::saveForest(
+                    forestOf(ForestLayer::kParts, viewpoint, constantTree(partOnly(part))),
+                    dir + "/" + kFiles[slot])
+                    .ok());
+  }
+}
+
+struct Scene {
+  static constexpr int kW = 40, kH = 30;
+  CameraIntrinsics camera;
+  std::vector<std::uint16_t> raw = std::vector<std::uint16_t>(kW * kH, 0);
+  std::vector<float> depth = std::vector<float>(kW * kH, 0.0f);
+  std::vector<std::uint8_t> mask = std::vector<std::uint8_t>(kW * kH, 0);
+  Scene() {
+    camera.width = kW;
+    camera.height = kH;
+    camera.fx = camera.fy = 40;
+    camera.cx = kW / 2.0;
+    camera.cy = kH / 2.0;
+    // A 10 × 10 patch at 500 mm, an object pixel beside it.
+    for (int y = 10; y < 20; ++y)
+      for (int x = 10; x < 20; ++x) depth[std::size_t(y) * kW + x] = 500, raw[y * kW + x] = 500;
+    mask[std::size_t(15) * kW + 25] = 255;
+  }
+  PartClassifierInput input() const {
+    PartClassifierInput in;
+    in.frame.depth = DepthImageView{raw.data(), kW, kH, 0};
+    in.hand_depth = DepthMmView{depth.data(), kW, kH};
+    in.roi = PixelRect{0, 0, kW, kH};
+    in.object_mask = mask.data();
+    in.camera = camera;
+    in.frame_index = 0;
+    return in;
+  }
+};
+
+TEST(ForestClassifier, CombinesLayersAndMarksObjectPixels) {
+  hotrack_test::TempDir dir("forest_classifier_combine");
+  writeForests(dir.path(), constantTree({0.0f, 0.2f, 0.8f}));
+  ForestClassifierOptions options;
+  options.model_dir = dir.path();
+  auto classifier = ForestClassifier::load(options);
+  ASSERT_TRUE(classifier.ok()) << classifier.status().toString();
+  Scene scene;
+  PartHistograms out;
+  (*classifier)->forceViewpoint(HandViewpoint::kBack);
+  ASSERT_TRUE((*classifier)->classify(scene.input(), &out).ok());
+  const float* b = out.pixel(12, 12);
+  EXPECT_FLOAT_EQ(b[int(PartLabel::kArm)], 0.2f);
+  EXPECT_FLOAT_EQ(b[int(PartLabel::kThumb)], 0.8f);  // the back forest says thumb
+  EXPECT_FLOAT_EQ(b[int(PartLabel::kPalm)], 0.0f);
+  EXPECT_FLOAT_EQ(out.pixel(25, 15)[int(PartLabel::kObject)], 1.0f);
+  EXPECT_FLOAT_EQ(out.pixel(2, 2)[int(PartLabel::kBackground)], 0.0f);  // not foreground
+  EXPECT_EQ((*classifier)->lastViewpoint(), int(HandViewpoint::kBack));
+  EXPECT_EQ((*classifier)->lastPixels(), 100);
+}
+
+TEST(ForestClassifier, ViewpointFromThePreviousRotationOrAnyWithoutSelection) {
+  hotrack_test::TempDir dir("forest_classifier_viewpoint");
+  writeForests(dir.path(), constantTree({0.0f, 0.0f, 1.0f}));
+  ForestClassifierOptions options;
+  options.model_dir = dir.path();
+  auto classifier = ForestClassifier::load(options);
+  ASSERT_TRUE(classifier.ok()) << classifier.status().toString();
+  Scene scene;
+  PartClassifierInput in = scene.input();
+  PartHistograms out;
+  // Identity rotation: the palm's +z points away from a camera in front of it (the hand is at
+  // +z), so the back faces the camera; a half turn about y shows the palm.
+  in.previous_hand_rotation = Eigen::Matrix3d::Identity();
+  ASSERT_TRUE((*classifier)->classify(in, &out).ok());
+  EXPECT_EQ((*classifier)->lastViewpoint(), int(HandViewpoint::kBack));
+  in.previous_hand_rotation =
+      Eigen::AngleAxisd(3.14159265358979, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  ASSERT_TRUE((*classifier)->classify(in, &out).ok());
+  EXPECT_EQ((*classifier)->lastViewpoint(), int(HandViewpoint::kFront));
+  EXPECT_FLOAT_EQ(out.pixel(12, 12)[int(PartLabel::kPalm)], 1.0f);
+
+  options.viewpoint_selection = false;
+  auto any = ForestClassifier::load(options);
+  ASSERT_TRUE(any.ok());
+  ASSERT_TRUE((*any)->classify(in, &out).ok());
+  EXPECT_EQ((*any)->lastViewpoint(), 4);
+  EXPECT_FLOAT_EQ(out.pixel(12, 12)[int(PartLabel::kRing)], 1.0f);
+}
+
+TEST(ForestClassifier, LeftHandUsesTheMirroredFeatures) {
+  // The probe 10 mm to the right (u = +10, 0.8 px at 500 mm → 1 px) leaves the patch at its
+  // right column only; mirrored, at its left column only.
+  hotrack_test::TempDir dir("forest_classifier_mirror");
+  writeForests(dir.path(), stump(12.5f, 1000.0f, {0.0f, 0.0f, 1.0f}, {0.0f, 1.0f, 0.0f}));
+  Scene scene;
+  PartHistograms out;
+  for (HandSide side : {HandSide::kRight, HandSide::kLeft}) {
+    ForestClassifierOptions options;
+    options.model_dir = dir.path();
+    options.hand_side = side;
+    auto classifier = ForestClassifier::load(options);
+    ASSERT_TRUE(classifier.ok());
+    ASSERT_TRUE((*classifier)->classify(scene.input(), &out).ok());
+    const int arm_column = side == HandSide::kRight ? 19 : 10;
+    const int hand_column = side == HandSide::kRight ? 10 : 19;
+    EXPECT_FLOAT_EQ(out.pixel(arm_column, 12)[int(PartLabel::kArm)], 1.0f);
+    EXPECT_FLOAT_EQ(out.pixel(hand_column, 12)[int(PartLabel::kArm)], 0.0f);
+  }
+}
+
+TEST(ForestClassifier, LoadErrorsNameTheFile) {
+  hotrack_test::TempDir dir("forest_classifier_errors");
+  ForestClassifierOptions options;
+  options.model_dir = dir.path() + "/nowhere";
+  auto missing_dir = ForestClassifier::load(options);
+  ASSERT_FALSE(missing_dir.ok());
+  EXPECT_NE(missing_dir.status().message().find("nowhere"), std::string::npos);
+
+  writeForests(dir.path(), constantTree({0.0f, 0.0f, 1.0f}));
+  options.model_dir = dir.path();
+  std::filesystem::remove(dir.path() + "/parts_thumb.htf");
+  auto missing = ForestClassifier::load(options);
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.status().message().find("parts_thumb.htf"), std::string::npos);
+
+  // A part forest where the hand-arm forest belongs.
+  std::filesystem::copy_file(dir.path() + "/parts_front.htf", dir.path() + "/parts_thumb.htf");
+  std::filesystem::copy_file(dir.path() + "/parts_front.htf", dir.path() + "/hand_arm.htf",
+                             std::filesystem::copy_options::overwrite_existing);
+  auto wrong = ForestClassifier::load(options);
+  ASSERT_FALSE(wrong.ok());
+  EXPECT_NE(wrong.status().message().find("hand_arm.htf"), std::string::npos);
+
+  { std::ofstream(dir.path() + "/hand_arm.htf") << "not a forest"; }
+  auto corrupt = ForestClassifier::load(options);
+  ASSERT_FALSE(corrupt.ok());
+  EXPECT_NE(corrupt.status().message().find("hand_arm.htf"), std::string::npos);
+
+  options.threads = 3;
+  auto bad = ForestClassifier::load(options);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("forest.threads"), std::string::npos);
+}
+
+TEST(ForestClassifier, BadInputGivesAnErrorAndStaysUsable) {
+  hotrack_test::TempDir dir("forest_classifier_input");
+  writeForests(dir.path(), constantTree({0.0f, 0.0f, 1.0f}));
+  ForestClassifierOptions options;
+  options.model_dir = dir.path();
+  auto classifier = ForestClassifier::load(options);
+  ASSERT_TRUE(classifier.ok());
+  Scene scene;
+  PartHistograms out;
+  PartClassifierInput in = scene.input();
+  in.hand_depth.data = nullptr;
+  EXPECT_FALSE((*classifier)->classify(in, &out).ok());
+  EXPECT_FALSE((*classifier)->classify(scene.input(), nullptr).ok());
+  EXPECT_TRUE((*classifier)->classify(scene.input(), &out).ok());
+}
+
+}  // namespace
+}  // namespace hotrack
