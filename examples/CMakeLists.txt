@@ -1,4 +1,83 @@
-# Examples. Each is a plain program over the public API (link hotrack::hotrack only).
-add_executable(write_sequence write_sequence/main.cc)
-target_link_libraries(write_sequence PRIVATE hotrack::hotrack hotrack_warnings)
-set_target_properties(write_sequence PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/examples)
+# Examples. Each is a plain program over the public API: it links hotrack::hotrack only
+# (docs/examples.md). This file serves both the main build (HOTRACK_BUILD_EXAMPLES, programs in
+# build/examples/) and a build of its own against an installed copy, exactly as a user builds:
+#   cmake -S examples -B build-examples -DCMAKE_PREFIX_PATH=/opt/hotrack && cmake --build build-examples
+cmake_minimum_required(VERSION 3.16)
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  project(hotrack_examples LANGUAGES CXX)
+  set(CMAKE_CXX_STANDARD 17)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
+  option(HOTRACK_EXAMPLES_TESTS "Register the examples' tests with ctest" OFF)
+  if(HOTRACK_EXAMPLES_TESTS)
+    enable_testing()
+  endif()
+endif()
+if(NOT TARGET hotrack::hotrack)
+  find_package(hotrack REQUIRED)
+endif()
+
+# Tests of the examples run with the main suite, or standalone with HOTRACK_EXAMPLES_TESTS.
+set(HOTRACK_EXAMPLES_WITH_TESTS OFF)
+if(HOTRACK_BUILD_TESTS OR HOTRACK_EXAMPLES_TESTS)
+  set(HOTRACK_EXAMPLES_WITH_TESTS ON)
+endif()
+
+# The main build's warning flags; a standalone build uses the same ones.
+add_library(hotrack_example_flags INTERFACE)
+if(TARGET hotrack_warnings)
+  target_link_libraries(hotrack_example_flags INTERFACE hotrack_warnings)
+elseif(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(hotrack_example_flags INTERFACE -Wall -Wextra -Wpedantic)
+endif()
+
+# hotrack_add_example(<name> <sources...> [LINK <targets...>]): an example program in the
+# build tree's examples/ (or the subfolder of the calling CMakeLists.txt).
+function(hotrack_add_example name)
+  cmake_parse_arguments(ARG "" "" "LINK" ${ARGN})
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE hotrack::hotrack hotrack_example_flags ${ARG_LINK})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endfunction()
+
+hotrack_add_example(write_sequence write_sequence/main.cc)
+hotrack_add_example(minimal_track minimal_track/main.cc)
+hotrack_add_example(bench_recorded bench_recorded/main.cc)
+
+# The colour picker shows a window when it can: it needs OpenCV's highgui.
+find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs highgui)
+if(OpenCV_FOUND)
+  hotrack_add_example(color_picker color_picker/main.cc
+                      LINK opencv_core opencv_imgproc opencv_imgcodecs opencv_highgui)
+else()
+  message(STATUS "hotrack examples: color_picker skipped (OpenCV highgui not found)")
+endif()
+
+# A custom energy term added to the tracker (its own folder and CMakeLists.txt).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/custom_term/CMakeLists.txt)
+  add_subdirectory(custom_term)
+endif()
+
+# The OpenNI2 capture adapter and its programs, when OpenNI2 is installed.
+add_subdirectory(openni2)
+
+if(HOTRACK_EXAMPLES_WITH_TESTS)
+  # Each example runs in the suite on small inputs: a broken example fails it.
+  set(_seq ${CMAKE_CURRENT_BINARY_DIR}/example_sequence)
+  add_test(NAME examples/write_sequence COMMAND write_sequence ${_seq} 8)
+  set_tests_properties(examples/write_sequence PROPERTIES LABELS examples
+                       FIXTURES_SETUP example_sequence)
+  add_test(NAME examples/minimal_track COMMAND minimal_track 4)
+  set_tests_properties(examples/minimal_track PROPERTIES LABELS examples)
+  add_test(NAME examples/bench_recorded COMMAND bench_recorded ${_seq} --frames 2 --min-time 0.01)
+  set_tests_properties(examples/bench_recorded PROPERTIES LABELS examples
+                       FIXTURES_REQUIRED example_sequence)
+  if(TARGET color_picker)
+    add_test(NAME examples/color_picker
+             COMMAND color_picker ${_seq} --frame 0 --at 193,120 --mask ${_seq}_mask.png)
+    set_tests_properties(examples/color_picker PROPERTIES LABELS examples
+                         FIXTURES_REQUIRED example_sequence ENVIRONMENT "DISPLAY=")
+  endif()
+endif()

@@ -13,6 +13,7 @@ packages=(
   libcli11-dev
   libhwy-dev
   nlohmann-json3-dev  # summary.json and eval --json
+  libopenni2-dev  # the OpenNI2 capture example (examples/openni2), optional for the library
 )
 
 missing=()

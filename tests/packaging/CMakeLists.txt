@@ -36,3 +36,16 @@ add_test(NAME packaging/installed_files
   COMMAND ${CMAKE_COMMAND} -DPREFIX=${_prefix} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_installed.cmake)
 set_tests_properties(packaging/installed_files PROPERTIES FIXTURES_REQUIRED hotrack_installed
   LABELS packaging)
+
+# The examples, built as a user builds them (docs/examples.md): examples/ configured as a
+# project of its own against the installed package (find_package(hotrack)), built, and one of
+# them run. Its build directory is kept between runs, so only the first run compiles.
+add_test(NAME packaging/examples
+  COMMAND ${CMAKE_COMMAND}
+    -DEXAMPLES_SOURCE=${PROJECT_SOURCE_DIR}/examples
+    -DEXAMPLES_BINARY=${CMAKE_CURRENT_BINARY_DIR}/examples
+    -DPREFIX=${_prefix}
+    -DCONSUMER_FLAGS=${_consumer_flags}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_examples.cmake)
+set_tests_properties(packaging/examples PROPERTIES FIXTURES_REQUIRED hotrack_installed
+  LABELS packaging TIMEOUT 900)
