@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The tracker's accuracy on the six generated benchmark sequences (issue 7 §6, paper §8):
 # generates them with sensor noise and hand sizes that differ from the model, tracks each from
-# scratch (automatic initialisation, part labels from the shipped forests; the configuration
-# `oracle` reads the sequences' labels/ instead), and evaluates: the
+# scratch (automatic initialisation, oracle part labels from labels/; the configurations
+# `forest` and `no-viewpoint` use the shipped forests instead), and evaluates: the
 # paper's Table 1 and the Fig. 4b plot per configuration, then an ablation table in the manner
 # of Fig. 6. Needs a build (scripts/build.sh).
 #
@@ -14,13 +14,13 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 hotrack=${HOTRACK:-"${BUILD_DIR:-$root/build}/bin/hotrack"}
 out=${1:-"$root/out/accuracy"}
 frames=${FRAMES:-0}
-configs=${CONFIGS:-"full oracle no-viewpoint data-only no-semantic no-occlusion no-contact no-temporal align-only label-only raw-eq5 lbfgs from-truth"}
+configs=${CONFIGS:-"full forest no-viewpoint data-only no-semantic no-occlusion no-contact no-temporal align-only label-only raw-eq5 lbfgs from-truth"}
 
 flags_of() {
   case "$1" in
     full) echo "" ;;
-    oracle) echo "--labels oracle" ;;  # the true labels instead of the forests
-    no-viewpoint) echo "--no-viewpoint-selection" ;;  # parts_any.htf for every frame
+    forest) echo "--labels forest" ;;  # the shipped forests instead of the true labels
+    no-viewpoint) echo "--labels forest --no-viewpoint-selection" ;;  # parts_any.htf always
     data-only) echo "--data-only" ;;
     no-semantic) echo "--no-semantic" ;;
     no-occlusion) echo "--no-occlusion" ;;

@@ -1,7 +1,6 @@
 // source_flags.cc — see source_flags.h.
 #include "source_flags.h"
 
-#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <sstream>
 #include <vector>
@@ -29,28 +28,6 @@ bool parseNumber(const std::string& text, double* value) {
 }
 
 }  // namespace
-
-void SourceFlags::add(CLI::App& app) {
-  app.add_option("--mode", mode, "Depth mode of a live device: 320x240 or 640x480")
-      ->capture_default_str();
-  app.add_option("--fps", fps, "Frame rate of a live device: 15, 30 or 60")->capture_default_str();
-  app.add_flag("--no-color", no_color, "Read depth only");
-  app.add_flag("--no-registration", no_registration,
-               "Leave depth-to-colour registration off (it is turned on when supported)");
-  app.add_flag("--half", half, "Deliver frames at half size (640x480 -> 320x240)");
-  app.add_option("--fx", fx, "Intrinsics of the delivered frames, px (all four, or none to "
-                             "derive them from the field of view)");
-  app.add_option("--fy", fy, "See --fx");
-  app.add_option("--cx", cx, "See --fx");
-  app.add_option("--cy", cy, "See --fx");
-  app.add_option("--max-skew-ms", max_skew_ms,
-                 "Largest depth-colour time difference of a frame pair, ms")
-      ->capture_default_str();
-  app.add_option("--timeout-ms", timeout_ms, "Wait this long for a frame, ms")
-      ->capture_default_str();
-  app.add_flag("--realtime", realtime,
-               "Play a recording at its recorded speed (default: every frame, as fast as read)");
-}
 
 hotrack::Expected<OpenNi2Options> SourceFlags::toOptions(const std::string& source) const {
   OpenNi2Options o;
@@ -85,17 +62,6 @@ hotrack::Expected<OpenNi2Options> SourceFlags::toOptions(const std::string& sour
   hotrack::Status status = o.validate();
   if (!status.ok()) return status;
   return o;
-}
-
-void SceneFlags::add(CLI::App& app) {
-  app.add_option("--hand", hand, "The tracked hand: left or right")->capture_default_str();
-  app.add_option("--hand-scale", hand_scale, "Hand size relative to the default model")
-      ->capture_default_str();
-  app.add_option("--object", object,
-                 "The object: none, box:AxBxC, cylinder:DIAMETERxHEIGHT or sphere:DIAMETER (mm)")
-      ->capture_default_str();
-  app.add_option("--hsv-low", hsv_low, "The object's colour range, low end: H,S,V (color_picker)");
-  app.add_option("--hsv-high", hsv_high, "The object's colour range, high end: H,S,V");
 }
 
 hotrack::Status SceneFlags::apply(hotrack::SequenceInfo* info) const {

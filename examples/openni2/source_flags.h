@@ -1,6 +1,7 @@
 // source_flags.h — the command-line flags track_openni2 and openni2_record share: how to open
 // the source (OpenNi2Options) and what the scene holds (hand, object, its colour range), which
-// both turn into a hotrack::SequenceInfo.
+// both turn into a hotrack::SequenceInfo. add() is a template on the CLI11 app so that only the
+// programs' own files compile CLI11 (a slow header), not this one's .cc as well.
 #pragma once
 
 #include <array>
@@ -11,10 +12,6 @@
 #include <hotrack/status.h>
 
 #include "openni2_source.h"
-
-namespace CLI {
-class App;
-}
 
 namespace hotrack_openni2 {
 
@@ -29,7 +26,8 @@ struct SourceFlags {
   int timeout_ms = 2000;
   bool realtime = false;
 
-  void add(CLI::App& app);
+  template <typename App>  // CLI::App
+  void add(App& app);
   /// The options for `source`; an error names the flag.
   hotrack::Expected<OpenNi2Options> toOptions(const std::string& source) const;
 };
@@ -40,7 +38,8 @@ struct SceneFlags {
   std::string object = "none";  // none, box:AxBxC, cylinder:DxH, sphere:D (mm)
   std::string hsv_low, hsv_high;  // "H,S,V", both or neither
 
-  void add(CLI::App& app);
+  template <typename App>  // CLI::App
+  void add(App& app);
   /// Fills the hand, object and colour range of `info`; an error names the flag.
   hotrack::Status apply(hotrack::SequenceInfo* info) const;
 };
@@ -49,5 +48,40 @@ struct SceneFlags {
 hotrack::Expected<hotrack::ObjectShapeSpec> parseObjectSpec(const std::string& text);
 /// Parses "H,S,V" (OpenCV HSV: H 0–179, S and V 0–255); `flag` names it in errors.
 hotrack::Expected<std::array<int, 3>> parseHsv(const std::string& text, const std::string& flag);
+
+template <typename App>
+void SourceFlags::add(App& app) {
+  app.add_option("--mode", mode, "Depth mode of a live device: 320x240 or 640x480")
+      ->capture_default_str();
+  app.add_option("--fps", fps, "Frame rate of a live device: 15, 30 or 60")->capture_default_str();
+  app.add_flag("--no-color", no_color, "Read depth only");
+  app.add_flag("--no-registration", no_registration,
+               "Leave depth-to-colour registration off (it is turned on when supported)");
+  app.add_flag("--half", half, "Deliver frames at half size (640x480 -> 320x240)");
+  app.add_option("--fx", fx, "Intrinsics of the delivered frames, px (all four, or none to "
+                             "derive them from the field of view)");
+  app.add_option("--fy", fy, "See --fx");
+  app.add_option("--cx", cx, "See --fx");
+  app.add_option("--cy", cy, "See --fx");
+  app.add_option("--max-skew-ms", max_skew_ms,
+                 "Largest depth-colour time difference of a frame pair, ms")
+      ->capture_default_str();
+  app.add_option("--timeout-ms", timeout_ms, "Wait this long for a frame, ms")
+      ->capture_default_str();
+  app.add_flag("--realtime", realtime,
+               "Play a recording at its recorded speed (default: every frame, as fast as read)");
+}
+
+template <typename App>
+void SceneFlags::add(App& app) {
+  app.add_option("--hand", hand, "The tracked hand: left or right")->capture_default_str();
+  app.add_option("--hand-scale", hand_scale, "Hand size relative to the default model")
+      ->capture_default_str();
+  app.add_option("--object", object,
+                 "The object: none, box:AxBxC, cylinder:DIAMETERxHEIGHT or sphere:DIAMETER (mm)")
+      ->capture_default_str();
+  app.add_option("--hsv-low", hsv_low, "The object's colour range, low end: H,S,V (color_picker)");
+  app.add_option("--hsv-high", hsv_high, "The object's colour range, high end: H,S,V");
+}
 
 }  // namespace hotrack_openni2

@@ -172,9 +172,10 @@ int run(const TrainForestOptions& o) {
     hi::ForestTrainingOptions these = training;
     if (job.layer == hi::ForestLayer::kParts && job.viewpoint == hi::kAnyViewpoint)
       these.max_images = any_images;
+    std::vector<std::uint32_t> used;
     hotrack::Expected<hi::Forest> forest = hi::trainForest(
         *samples, job.layer, job.viewpoint, these,
-        [&](double f) { progress.update(job.file, std::int64_t(f * kUnits), kUnits); });
+        [&](double f) { progress.update(job.file, std::int64_t(f * kUnits), kUnits); }, &used);
     if (!forest) {
       progress.finish();
       return fail(forest.status().withContext(job.file));
@@ -190,7 +191,7 @@ int run(const TrainForestOptions& o) {
       return fail(saved);
     }
     const hi::ForestStats stats = hi::forestStats(*forest);
-    const hi::SampleAccuracy accuracy = hi::evaluateOnSamples(*forest, *samples, o.threads);
+    const hi::SampleAccuracy accuracy = hi::evaluateOnSamples(*forest, *samples, o.threads, &used);
     const auto bytes = std::filesystem::file_size(path, error);
     char line[512];
     std::snprintf(line, sizeof line,
@@ -240,7 +241,7 @@ Command addTrainForestCommand(CLI::App& app) {
   sub->add_option("--max-offset-mm", options->max_offset_mm,
                   "Radius of the offset disc, mm (default 120)");
   sub->add_option("--min-samples", options->min_samples,
-                  "Nodes with fewer samples are leaves (default 10)");
+                  "Nodes with fewer samples are leaves (default 100)");
   sub->add_option("--min-gain", options->min_gain, "Least information gain to split, bits");
   sub->add_option("--unary", options->unary_fraction,
                   "Share of unary candidates, 0 to 1 (default 0.5)");

@@ -36,8 +36,8 @@ int ForestTrainingOptions::depthFor(ForestLayer layer) const {
 }
 
 Expected<Forest> trainForest(const TrainingSamples& samples, ForestLayer layer, int viewpoint,
-                             const ForestTrainingOptions& options,
-                             const TrainingProgress& progress) {
+                             const ForestTrainingOptions& options, const TrainingProgress& progress,
+                             std::vector<std::uint32_t>* images_used) {
   HOTRACK_RETURN_IF_ERROR(options.validate());
   if (layer != ForestLayer::kHandArm && layer != ForestLayer::kParts)
     return invalidArgument("layer: unknown layer " + std::to_string(int(layer)));
@@ -115,6 +115,10 @@ Expected<Forest> trainForest(const TrainingSamples& samples, ForestLayer layer, 
     forest.provenance.samples += used;
   }
   if (progress) progress(1.0);
+  if (images_used != nullptr) {
+    *images_used = eligible;
+    std::sort(images_used->begin(), images_used->end());
+  }
   const std::string problem = checkForest(forest);
   if (!problem.empty()) return Status(StatusCode::kInternal, "trained forest: " + problem);
   return forest;

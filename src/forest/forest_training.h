@@ -7,8 +7,8 @@
 // box reads kBackgroundMm, exactly what ForestDepth::read gives there on the full image, so the
 // crop answers every probe like the full image does (tested). Depth is kept in the sensor's
 // raw 16-bit units and turned into mm as the segmentation does (float(raw) · float(scale)), so
-// the values are bit-identical to SegmentedFrame::handDepthMm(). About 60 KB per 320×240 image
-// (the hand and forearm's box) plus 6 bytes per sampled pixel: 10k images take ~1 GB.
+// the values are bit-identical to SegmentedFrame::handDepthMm(). Measured on `synth training`
+// sets (320×240): 77 KB per image with both layers' 2000 pixels, so 10k images take ~0.8 GB.
 //
 // Trainer. One tree at a time, breadth-first, level by level; each node's samples are a range
 // of the tree's sample array, partitioned in place (stably, so that they stay ordered by image
@@ -17,7 +17,9 @@
 // samples of the node, scored by Shannon information gain over integer class counts. Threads
 // share the nodes of a level (a big node's candidates are split between them); every random
 // draw comes from a generator seeded by (seed, tree, node index) and nodes are numbered in
-// breadth-first order, so the forest is the same whatever the thread count.
+// breadth-first order, so the forest is the same whatever the thread count. A tree holds 16
+// bytes per sample twice (its samples and a partition buffer) and a copy of its images' crops.
+// Time: about 25 ns per sample, candidate and level on one core.
 #pragma once
 
 #include <cstdint>
@@ -133,12 +135,14 @@ struct HOTRACK_EXPORT ForestTrainingOptions {
   int thresholds = 40;
   /// Offsets are drawn uniformly in a disc of this radius; mm at the pixel's depth, (0, 1000],
   /// default 120. A hand is ~190 mm long and ~90 mm wide: 120 mm reaches from a fingertip to
-  /// the palm's centre or from the palm to the wrist and sleeve (what tells hand from arm and one
-  /// finger from the next), and at 300–700 mm it is 40–90 px on the 320×240 camera, still inside
-  /// the foreground box for most pixels (farther probes mostly read background and carry less).
+  /// the palm's centre or from the palm to the wrist and sleeve (what tells hand from arm and
+  /// one finger from the next), and at 300–700 mm it is 40–90 px on the 320×240 camera, mostly
+  /// still inside the foreground box (farther probes mostly read background and carry less).
+  /// Measured (held-out parts accuracy, front forest): with 225 images 80 mm 51.5 %, 120 mm
+  /// 49.9 %, 160 mm 49.4 %; with 2000 images 80 and 120 mm both 66.2 %.
   double max_offset_mm = 120.0;
   /// Share of candidates that are unary (second offset v = 0: f = D(x + u/d) − d); 0 to 1,
-  /// default 0.5 (the paper's "uniform mix").
+  /// default 0.5 (the paper's "uniform mix"; 0.25 and 0.75 measured no better).
   double unary_fraction = 0.5;
   /// Deepest split level (the root is depth 0); 0 (default): by layer, 21 for hand–arm, 19 for
   /// the parts (the paper's); else 1 to 40.
@@ -147,12 +151,13 @@ struct HOTRACK_EXPORT ForestTrainingOptions {
   /// 0.0001 (the paper's "while the information gain is sufficient": only splits that gain next
   /// to nothing are refused).
   double min_gain = 1e-4;
-  /// A node with fewer samples is a leaf; 2 to 1e9, default 10 (smaller leaves give noisy
-  /// histograms and a larger model without better held-out accuracy).
-  int min_samples = 10;
+  /// A node with fewer samples is a leaf; 2 to 1e9, default 100. Measured on the front part
+  /// forest of 2000 images (held-out parts accuracy, forest size): 20 → 66.2 %, 7.3 MB; 60 →
+  /// 67.2 %, 4.3 MB; 150 → 67.2 %, 2.3 MB; 400 → 66.5 %, 1.1 MB: small leaves only fit noise.
+  int min_samples = 100;
   /// Weigh the classes inversely to their frequency in the forest's samples, in the gain and
-  /// the leaf histograms. Default off: it raises the rare classes' recall but lowers per-pixel
-  /// accuracy (measured; see the report of issue 8).
+  /// the leaf histograms. Default off: it lowers per-pixel accuracy (held-out parts, 225
+  /// images: 47.9 % balanced against 49.9 %).
   bool balance_classes = false;
   /// The forest learns from at most this many of its images (a random choice under the seed);
   /// 0 (default): all, else trees to 16777215. E.g. the all-viewpoint part forest of the ablation
@@ -171,10 +176,12 @@ struct HOTRACK_EXPORT ForestTrainingOptions {
 
 /// Trains the forest of `layer` on the images of `viewpoint` (kAnyViewpoint: all images; the
 /// hand–arm forest takes all images whatever the viewpoint asked). Errors: invalid options,
-/// fewer images with samples than trees. `progress` gets the fraction done.
+/// fewer images with samples than trees. `progress` gets the fraction done; `images_used`
+/// (optional) the indices of the images the trees learnt from, ascending.
 HOTRACK_EXPORT Expected<Forest> trainForest(const TrainingSamples& samples, ForestLayer layer,
                                             int viewpoint, const ForestTrainingOptions& options,
-                                            const TrainingProgress& progress = {});
+                                            const TrainingProgress& progress = {},
+                                            std::vector<std::uint32_t>* images_used = nullptr);
 
 // ---- Evaluation on samples ----
 
@@ -196,9 +203,11 @@ struct SampleAccuracy {
   double accuracy() const { return pixels > 0 ? double(correct) / double(pixels) : 0.0; }
 };
 
-/// Classifies the `forest.layer` samples of the images of `forest.viewpoint` (any: all images)
-/// and compares them with their classes. Same traversal as classifyPixel on the full image.
+/// Classifies the `forest.layer` samples of the images of `forest.viewpoint` (any: all images),
+/// or of `images` only (indices) when given, and compares them with their classes. Same
+/// traversal as classifyPixel on the full image.
 HOTRACK_EXPORT SampleAccuracy evaluateOnSamples(const Forest& forest,
-                                                const TrainingSamples& samples, int threads = 2);
+                                                const TrainingSamples& samples, int threads = 2,
+                                                const std::vector<std::uint32_t>* images = nullptr);
 
 }  // namespace hotrack::internal

@@ -17,8 +17,8 @@ ForestStats forestStats(const Forest& forest) {
   return stats;
 }
 
-SampleAccuracy evaluateOnSamples(const Forest& forest, const TrainingSamples& samples,
-                                 int threads) {
+SampleAccuracy evaluateOnSamples(const Forest& forest, const TrainingSamples& samples, int threads,
+                                 const std::vector<std::uint32_t>* images) {
   const int classes = forest.classes();
   const auto cc = std::size_t(classes);
   SampleAccuracy result;
@@ -27,9 +27,14 @@ SampleAccuracy evaluateOnSamples(const Forest& forest, const TrainingSamples& sa
   const int workers = std::max(1, std::min(threads, 64));
   std::vector<std::vector<std::int64_t>> confusion(std::size_t(workers),
                                                    std::vector<std::int64_t>(cc * cc, 0));
-  parallelFor(samples.images.size(), workers, [&](std::size_t i, int worker) {
+  const std::size_t n = images != nullptr ? images->size() : samples.images.size();
+  parallelFor(n, workers, [&](std::size_t k, int worker) {
+    const std::size_t i = images != nullptr ? std::size_t((*images)[k]) : k;
+    if (i >= samples.images.size()) return;
     const SampleImage& image = samples.images[i];
-    if (forest.viewpoint != kAnyViewpoint && image.viewpoint != forest.viewpoint) return;
+    if (images == nullptr && forest.viewpoint != kAnyViewpoint &&
+        image.viewpoint != forest.viewpoint)
+      return;
     std::vector<std::int64_t>& mine = confusion[std::size_t(worker)];
     float probs[kPartClasses];
     for (const SamplePixel& p : image.pixels(forest.layer)) {

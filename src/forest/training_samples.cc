@@ -195,10 +195,13 @@ Expected<TrainingSamples> loadTrainingSamples(const std::string& dir, const Samp
 
   std::int64_t n = source.frameCount();
   if (max_images > 0) n = std::min(n, max_images);
+  const CameraIntrinsics& camera = source.info().camera;
+  if (camera.width > 32767 || camera.height > 32767)
+    return invalidArgument(dir + ": images of " + std::to_string(camera.width) + " × " +
+                           std::to_string(camera.height) + " px: at most 32767 per side");
   if (n == 0) return invalidArgument(dir + ": the training set has no images");
 
   TrainingSamples samples;
-  const CameraIntrinsics& camera = source.info().camera;
   samples.fx = static_cast<float>(camera.fx);
   samples.fy = static_cast<float>(camera.fy);
   samples.depth_scale_mm = static_cast<float>(source.info().depth_scale_mm);
@@ -244,6 +247,8 @@ Expected<TrainingSamples> generateTrainingSamples(const TrainingSetOptions& set_
   HOTRACK_RETURN_IF_ERROR(options.validate());
   if (first < 0) return invalidArgument("first = " + std::to_string(first) + ": must be >= 0");
   if (count < 1) return invalidArgument("count = " + std::to_string(count) + ": must be >= 1");
+  if (set_options.camera.width > 32767 || set_options.camera.height > 32767)
+    return invalidArgument("camera: at most 32767 px per side");
   TrainingSetOptions quiet = set_options;
   quiet.progress = nullptr;
   // One generator per thread (a generator is not shared between threads).
