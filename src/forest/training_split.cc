@@ -26,30 +26,6 @@ double entropy(const double* weighted, int classes) {
   return h / total;
 }
 
-// bins[i] = how many of the sorted thresholds t[0 … nt) are <= f[i] (upper_bound), for a block
-// of values. Up to 64 thresholds: one pass over the block per threshold, which vectorises (no
-// branch, no dependency between samples); more: a branchless binary search over t, which is
-// padded with +inf to the next 2^k − 1 entries.
-void binValues(const float* f, std::size_t len, const float* t, std::size_t nt,
-               std::int32_t* bins) {
-  std::fill(bins, bins + len, 0);
-  if (nt <= 64) {
-    for (std::size_t j = 0; j < nt; ++j) {
-      const float tj = t[j];
-      for (std::size_t i = 0; i < len; ++i) bins[i] += tj <= f[i] ? 1 : 0;
-    }
-    return;
-  }
-  std::size_t top = 1;
-  while (top < nt + 1) top *= 2;
-  for (std::size_t i = 0; i < len; ++i) {
-    std::size_t bin = 0;
-    for (std::size_t step = top / 2; step > 0; step /= 2)
-      bin += t[bin + step - 1] <= f[i] ? step : 0;
-    bins[i] = static_cast<std::int32_t>(bin);
-  }
-}
-
 // A point uniform in the disc of radius max_offset_mm.
 void disc(TrainingRng& rng, double radius, float* x, float* y) {
   const double r = radius * std::sqrt(rng.uniform());
@@ -80,6 +56,28 @@ void drawCandidates(const OpenNode& open, const SplitSearch& search, SplitScratc
 }
 
 }  // namespace
+
+// Up to 64 thresholds: one pass over the block per threshold, which vectorises (no branch, no
+// dependency between samples); more: a branchless binary search.
+void binValues(const float* f, std::size_t len, const float* t, std::size_t nt,
+               std::int32_t* bins) {
+  std::fill(bins, bins + len, 0);
+  if (nt <= 64) {
+    for (std::size_t j = 0; j < nt; ++j) {
+      const float tj = t[j];
+      for (std::size_t i = 0; i < len; ++i) bins[i] += tj <= f[i] ? 1 : 0;
+    }
+    return;
+  }
+  std::size_t top = 1;
+  while (top < nt + 1) top *= 2;
+  for (std::size_t i = 0; i < len; ++i) {
+    std::size_t bin = 0;
+    for (std::size_t step = top / 2; step > 0; step /= 2)
+      bin += t[bin + step - 1] <= f[i] ? step : 0;
+    bins[i] = static_cast<std::int32_t>(bin);
+  }
+}
 
 // Per candidate: its thresholds, class counts per threshold bin (bin b = how many thresholds
 // are <= f) over the node's samples block by block, then every threshold's gain from prefix

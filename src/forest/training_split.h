@@ -29,6 +29,10 @@ struct SplitScratch {
   std::array<double, kMaxClasses> weight{};  // per present class
 };
 
+/// bins[i] = how many of the sorted thresholds t[0 … nt) are <= f[i] (std::upper_bound), for
+/// i < len. Above 64 thresholds, t must be padded with +inf to the next 2^k − 1 entries.
+void binValues(const float* f, std::size_t len, const float* t, std::size_t nt, std::int32_t* bins);
+
 /// The best split among candidates [first, last) of the node (candidate −1 when no threshold
 /// separates its samples). The candidates are a function of (seed, tree, node index) and the
 /// node's size, so that any division of a node's candidates between tasks finds the same best.

@@ -6,10 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
 
 #include "forest/forest.h"
+#include "forest/training_split.h"
 #include "hotrack/segmentation.h"
 #include "hotrack/synth.h"
 #include "support/test_support.h"
@@ -328,6 +331,13 @@ TEST(ForestTraining, RespectsItsLimits) {
   auto single = trainForest(samples, ForestLayer::kHandArm, kAnyViewpoint, o);
   ASSERT_TRUE(single.ok());
   EXPECT_EQ(checkForest(*single), "");
+  // Many thresholds (the binary-search binning) learn too.
+  o.thresholds = 100;
+  auto many = trainForest(samples, ForestLayer::kHandArm, kAnyViewpoint, o);
+  ASSERT_TRUE(many.ok());
+  EXPECT_EQ(checkForest(*many), "");
+  EXPECT_GT(evaluateOnSamples(*many, samples).accuracy(),
+            chance(samples, ForestLayer::kHandArm, kAnyViewpoint) + 0.1);
 }
 
 TEST(ForestTraining, BalancedClassesStillGiveValidForests) {
@@ -364,6 +374,26 @@ TEST(ForestTraining, EvaluationAgreesWithClassifyPixel) {
   const SampleAccuracy accuracy = evaluateOnSamples(*forest, one, 2);
   EXPECT_EQ(accuracy.pixels, std::int64_t(one.images[0].hand_arm.size()));
   EXPECT_EQ(accuracy.correct, correct);
+}
+
+TEST(ForestTraining, ThresholdBinsAreUpperBounds) {
+  std::mt19937 random(5);
+  std::uniform_real_distribution<float> value(-50, 50);
+  for (std::size_t nt : {1u, 7u, 40u, 64u, 65u, 100u, 1000u}) {
+    std::size_t pad = 1;
+    while (pad < nt + 1) pad *= 2;
+    std::vector<float> t(pad, std::numeric_limits<float>::infinity());
+    for (std::size_t j = 0; j < nt; ++j) t[j] = std::round(value(random));  // with repeats
+    std::sort(t.begin(), t.begin() + std::ptrdiff_t(nt));
+    std::vector<float> f(300);
+    for (float& v : f) v = std::round(value(random) * 1.2f);  // also on and beyond the ends
+    std::vector<std::int32_t> bins(f.size());
+    binValues(f.data(), f.size(), t.data(), nt, bins.data());
+    for (std::size_t i = 0; i < f.size(); ++i)
+      ASSERT_EQ(bins[i],
+                std::upper_bound(t.begin(), t.begin() + std::ptrdiff_t(nt), f[i]) - t.begin())
+          << nt << " thresholds, f = " << f[i];
+  }
 }
 
 TEST(ForestTraining, ErrorsNameTheField) {
