@@ -80,6 +80,10 @@ class HOTRACK_EXPORT ForestClassifier final : public PartClassifier {
   Status classify(const PartClassifierInput& input, PartHistograms* out) override;
   const char* name() const override { return "forest"; }
 
+  /// Re-reads the forests for the other hand (a left hand uses mirrored features). On an error
+  /// (the files are gone or damaged) the classifier keeps the forests it had.
+  Status setHandSide(HandSide side);
+
   /// Forces the part forest: a viewpoint, or nullopt (default) for the automatic choice.
   /// For evaluation against the true viewpoint.
   void forceViewpoint(std::optional<HandViewpoint> viewpoint);

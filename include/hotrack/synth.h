@@ -218,6 +218,11 @@ struct HOTRACK_EXPORT TrainingSetOptions {
   double scripted_fraction = 0.3;
   /// Share of images with an object; 0 to 1, default 0.9.
   double object_probability = 0.9;
+  /// Share of images with a table (a supporting plane) under the hand, inside the depth cut
+  /// and labelled background, as under the Grasp sequences' box; 0 to 1, default 0.5. Its
+  /// normal leans 10° to 70° towards the camera from the image's up, turned up to ±30° about
+  /// the optical axis; it passes 0 to 60 mm below the hand's lowest joint.
+  double table_probability = 0.5;
   /// Distance of the palm's centre from the camera; mm, 200 to 1500, min <= max. Default 300 to
   /// 700 (the benchmark's range).
   double min_distance_mm = 300.0;

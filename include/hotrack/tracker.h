@@ -199,8 +199,10 @@ class HOTRACK_EXPORT Tracker {
   /// tracked from `pose` (for a user who knows where the hand is, and for ablations that
   /// separate tracking from initialisation). Error when the pose is not finite.
   Status setPose(const ScenePose& pose);
-  /// Replaces the hand model (side, scale, bones); resets the tracker.
-  void setHandModel(const HandModel& model);
+  /// Replaces the hand model (side, scale, bones); resets the tracker. When the part
+  /// classifier is a ForestClassifier and the side changes, its forests are re-read for that
+  /// side: an error then (the forest files gone) leaves the model and the tracker unchanged.
+  Status setHandModel(const HandModel& model);
   /// Sets the object (an empty ObjectModel: hand only); resets the tracker.
   void setObjectModel(const ObjectModel& model);
   /// The part classifier for E_s (§3); null: none (hand data keep kDataLabelHand and E_s only

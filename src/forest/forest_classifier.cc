@@ -185,6 +185,17 @@ Expected<std::unique_ptr<ForestClassifier>> ForestClassifier::load(
   return std::unique_ptr<ForestClassifier>(new ForestClassifier(std::move(impl)));
 }
 
+Status ForestClassifier::setHandSide(HandSide side) {
+  if (side == impl_->options.hand_side) return Status();
+  ForestClassifierOptions options = impl_->options;
+  options.hand_side = side;
+  auto other = load(options);
+  if (!other) return other.status().withContext("forest.hand_side");
+  (*other)->impl_->forced = impl_->forced;
+  std::swap(impl_, (*other)->impl_);
+  return Status();
+}
+
 Status ForestClassifier::classify(const PartClassifierInput& input, PartHistograms* out) {
   if (out == nullptr) return invalidArgument("forest: null output histograms");
   out->reset(0, 0);

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <opencv2/core.hpp>
 #include <sstream>
 #include <string>
@@ -90,6 +91,33 @@ std::array<double, kHandNumAngles> randomAngles(const HandModel& model, internal
   return a;
 }
 
+// A table under the hand: its normal the image's up (−y) leant towards the camera and turned
+// about the optical axis; it passes below the hand and the object by a random gap,
+// so that it never cuts the hand (the forearm may rest on it or pass through it, as on a real
+// table). Table pixels are background: the forests must learn to reject them inside the depth
+// cut, where the tracker's segmentation keeps them.
+Status addTable(const HandModel& model, const RenderScene& scene, HandKinematics* kinematics,
+                internal::SynthRng* rng, std::vector<RenderPlane>* planes) {
+  HOTRACK_RETURN_IF_ERROR(model.evaluate(scene.hand_pose, kinematics, false));
+  const double lean = rng->uniform(10, 70) * kPi / 180, turn = rng->uniform(-30, 30) * kPi / 180;
+  const Eigen::Vector3d leant(0, -std::cos(lean), -std::sin(lean));
+  const Eigen::Vector3d up = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()) * leant;
+  // The lowest point of the hand's Gaussians (two sigmas: about the skin) and of the object.
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const IsotropicGaussian& g : kinematics->gaussians)
+    lowest = std::min(lowest, up.dot(g.mean) - 2 * g.sigma);
+  if (scene.object.shape != ObjectShape::kNone)
+    lowest = std::min(lowest, up.dot(scene.cam_from_object.translation) -
+                                  0.9 * scene.object.size_mm.maxCoeff());
+  RenderPlane table;
+  table.normal = up;
+  table.offset_mm = lowest - rng->uniform(0, 60);
+  const std::uint8_t grey = static_cast<std::uint8_t>(90 + rng->index(90));
+  table.bgr = {{grey, static_cast<std::uint8_t>(grey + 5), static_cast<std::uint8_t>(grey + 10)}};
+  planes->push_back(table);
+  return Status();
+}
+
 }  // namespace
 
 // ---- Viewpoints ----
@@ -130,6 +158,9 @@ Status TrainingSetOptions::validate() const {
                            ": must be in [0, 1]");
   if (!(object_probability >= 0 && object_probability <= 1))
     return invalidArgument("object_probability = " + number(object_probability) +
+                           ": must be in [0, 1]");
+  if (!(table_probability >= 0 && table_probability <= 1))
+    return invalidArgument("table_probability = " + number(table_probability) +
                            ": must be in [0, 1]");
   if (!(min_distance_mm >= 200 && min_distance_mm <= 1500))
     return invalidArgument("min_distance_mm = " + number(min_distance_mm) +
@@ -317,6 +348,9 @@ Status TrainingImageGenerator::generate(std::int64_t index, TrainingImage* out) 
   if (!placed) {
     // Every configuration met the hand: keep the last hand pose without an object.
     scene.object = ObjectShapeSpec();
+  }
+  if (rng.bernoulli(o.table_probability)) {
+    HOTRACK_RETURN_IF_ERROR(addTable(model, scene, &m.kinematics, &rng, &scene.planes));
   }
 
   HOTRACK_RETURN_IF_ERROR(m.renderer.render(scene, &out->frame, &out->labels));

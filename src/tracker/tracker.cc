@@ -438,9 +438,13 @@ Status Tracker::setPose(const ScenePose& pose) {
   return Status();
 }
 
-void Tracker::setHandModel(const HandModel& model) {
+Status Tracker::setHandModel(const HandModel& model) {
+  if (auto* forest = dynamic_cast<ForestClassifier*>(impl_->classifier.get())) {
+    HOTRACK_RETURN_IF_ERROR(forest->setHandSide(model.side()).withContext("setHandModel"));
+  }
   impl_->hand_model = model;
   reset();
+  return Status();
 }
 
 void Tracker::setObjectModel(const ObjectModel& model) {

@@ -172,6 +172,34 @@ TEST(ForestClassifier, LeftHandUsesTheMirroredFeatures) {
   }
 }
 
+// Changing the side re-reads the forests mirrored: the result equals a classifier loaded for
+// that side; with the files gone it fails, naming the file, and keeps the forests it had.
+TEST(ForestClassifier, SetHandSideRereadsMirroredForests) {
+  hotrack_test::TempDir dir("forest_classifier_side");
+  writeForests(dir.path(), stump(12.5f, 1000.0f, {0.0f, 0.0f, 1.0f}, {0.0f, 1.0f, 0.0f}));
+  Scene scene;
+  ForestClassifierOptions options;
+  options.model_dir = dir.path();
+  auto classifier = ForestClassifier::load(options);
+  ASSERT_TRUE(classifier.ok());
+  auto arm_at = [&](int column) {
+    PartHistograms out;
+    EXPECT_TRUE((*classifier)->classify(scene.input(), &out).ok());
+    return out.pixel(column, 12)[int(PartLabel::kArm)];
+  };
+  EXPECT_FLOAT_EQ(arm_at(19), 1.0f);
+  ASSERT_TRUE((*classifier)->setHandSide(HandSide::kLeft).ok());
+  EXPECT_EQ((*classifier)->options().hand_side, HandSide::kLeft);
+  EXPECT_FLOAT_EQ(arm_at(10), 1.0f);
+  EXPECT_FLOAT_EQ(arm_at(19), 0.0f);
+  std::filesystem::remove(dir.path() + "/parts_back.htf");
+  const Status gone = (*classifier)->setHandSide(HandSide::kRight);
+  EXPECT_FALSE(gone.ok());
+  EXPECT_NE(gone.message().find("parts_back.htf"), std::string::npos) << gone.message();
+  EXPECT_EQ((*classifier)->options().hand_side, HandSide::kLeft);
+  EXPECT_FLOAT_EQ(arm_at(10), 1.0f);
+}
+
 TEST(ForestClassifier, LoadErrorsNameTheFile) {
   hotrack_test::TempDir dir("forest_classifier_errors");
   ForestClassifierOptions options;

@@ -154,6 +154,45 @@ TEST(TrainingGenerator, ObjectsNeverIntersectTheRenderedHand) {
   EXPECT_GT(checked, 8);
 }
 
+// A table adds background pixels inside the tracker's depth cut (150 to 1000 mm) and never
+// hides or cuts the hand: every hand-part pixel of the image without the table is still there.
+TEST(TrainingGenerator, TablesLieUnderTheHandInsideTheDepthCut) {
+  TrainingSetOptions with = smallOptions(), without = smallOptions();
+  with.noise = without.noise = false;
+  with.table_probability = 1.0;
+  without.table_probability = 0.0;
+  auto a = TrainingImageGenerator::create(with);
+  auto b = TrainingImageGenerator::create(without);
+  ASSERT_TRUE(a.ok() && b.ok());
+  TrainingImage table, bare;
+  int more_background = 0;
+  for (int i = 0; i < 16; ++i) {
+    ASSERT_TRUE(a->generate(i, &table).ok());
+    ASSERT_TRUE(b->generate(i, &bare).ok());
+    ASSERT_TRUE(table.hand_pose.translation.isApprox(bare.hand_pose.translation)) << i;
+    const std::uint16_t* dt = table.frame.depthData();
+    const std::uint16_t* db = bare.frame.depthData();
+    int near_background_table = 0, near_background_bare = 0;
+    for (std::size_t p = 0; p < table.labels.size(); ++p) {
+      const bool hand_part = bare.labels[p] >= std::uint8_t(PartLabel::kPalm) &&
+                             bare.labels[p] <= std::uint8_t(PartLabel::kLittle);
+      if (hand_part) {
+        ASSERT_EQ(table.labels[p], bare.labels[p]) << "image " << i << " pixel " << p;
+        ASSERT_EQ(dt[p], db[p]) << "image " << i << " pixel " << p;
+      }
+      auto near = [](std::uint16_t d) { return d >= 150 && d <= 1000; };
+      if (table.labels[p] == std::uint8_t(PartLabel::kBackground) && near(dt[p]))
+        ++near_background_table;
+      if (bare.labels[p] == std::uint8_t(PartLabel::kBackground) && near(db[p]))
+        ++near_background_bare;
+    }
+    if (near_background_table > near_background_bare + 1000) ++more_background;
+  }
+  EXPECT_GE(more_background, 12);
+  with.table_probability = 1.5;
+  EXPECT_NE(with.validate().message().find("table_probability"), std::string::npos);
+}
+
 TEST(TrainingGenerator, SameOptionsSameImages) {
   TrainingSetOptions options = smallOptions();
   auto a = TrainingImageGenerator::create(options);

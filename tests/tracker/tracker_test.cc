@@ -3,6 +3,7 @@
 // generated sequence (automatic initialisation, and tracking from the true first pose).
 #include <gtest/gtest.h>
 #include <hotrack/eval.h>
+#include <hotrack/forest_classifier.h>
 #include <hotrack/part_classifier.h>
 #include <hotrack/sequence.h>
 #include <hotrack/synth.h>
@@ -10,6 +11,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <functional>
 #include <limits>
@@ -204,7 +206,7 @@ TEST(TrackerModels, SetHandModelChangesSideAndScale) {
   ASSERT_TRUE(tracker.ok());
   auto left = HandModel::defaultModel(HandSide::kLeft, 1.2);
   ASSERT_TRUE(left.ok());
-  (*tracker)->setHandModel(*left);
+  ASSERT_TRUE((*tracker)->setHandModel(*left).ok());
   EXPECT_EQ((*tracker)->handModel().side(), HandSide::kLeft);
   EXPECT_DOUBLE_EQ((*tracker)->handModel().scale(), 1.2);
   TrackerOptions o = goodOptions();
@@ -214,6 +216,31 @@ TEST(TrackerModels, SetHandModelChangesSideAndScale) {
   ASSERT_TRUE(small_left.ok());
   EXPECT_EQ((*small_left)->handModel().side(), HandSide::kLeft);
   EXPECT_DOUBLE_EQ((*small_left)->handModel().scale(), 0.8);
+}
+
+// The tracker's own forests follow the hand's side; when they cannot be re-read, the model and
+// the tracker stay as they were.
+TEST(TrackerModels, SetHandModelRereadsTheForestsForTheSide) {
+  hotrack_test::TempDir dir("tracker_forest_side");
+  std::filesystem::copy(defaultForestDirectory(), dir.path());
+  TrackerOptions o = goodOptions();
+  o.forest.model_dir = dir.path();
+  auto tracker = Tracker::create(o);
+  ASSERT_TRUE(tracker.ok()) << tracker.status().toString();
+  auto left = HandModel::defaultModel(HandSide::kLeft, 1.0);
+  ASSERT_TRUE(left.ok());
+  ASSERT_TRUE((*tracker)->setHandModel(*left).ok());
+  EXPECT_EQ((*tracker)->handModel().side(), HandSide::kLeft);
+  std::filesystem::remove(dir.path() + "/hand_arm.htf");
+  auto right = HandModel::defaultModel(HandSide::kRight, 1.0);
+  ASSERT_TRUE(right.ok());
+  const Status gone = (*tracker)->setHandModel(*right);
+  EXPECT_FALSE(gone.ok());
+  EXPECT_NE(gone.message().find("hand_arm.htf"), std::string::npos) << gone.message();
+  EXPECT_EQ((*tracker)->handModel().side(), HandSide::kLeft);
+  const GeneratedSequence& s = rotateSequence();
+  TrackResult r;
+  EXPECT_TRUE((*tracker)->track(s.frames[0].view(), &r).ok());
 }
 
 TEST(TrackerModels, TheHandModelMovesTheReportedKeypoints) {
@@ -227,7 +254,7 @@ TEST(TrackerModels, TheHandModelMovesTheReportedKeypoints) {
   auto spread = [&](double scale) {
     auto model = HandModel::defaultModel(s.info.hand_side, scale);
     EXPECT_TRUE(model.ok());
-    tracker->setHandModel(*model);
+    EXPECT_TRUE(tracker->setHandModel(*model).ok());
     EXPECT_TRUE(tracker->setPose(s.truePose(0)).ok());
     TrackResult r;
     EXPECT_TRUE(tracker->track(s.frames[0].view(), &r).ok());
