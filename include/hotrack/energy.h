@@ -303,6 +303,23 @@ class HOTRACK_EXPORT SilhouetteTerm final : public EnergyTerm {
   double kappa_;
 };
 
+/// E_fh (not in the paper): every hand Gaussian's disc of radius κσ must project inside the
+/// foreground silhouette, Σ_i max(0, κσ_i − s(π(μ_i))·z_i/f)², mm². Hidden Gaussians count too:
+/// whatever hides a hand part (the object, another finger) is foreground itself. Without it, a
+/// finger that has drifted off its data into empty space costs E_a nothing more than its lost
+/// overlap, and the temporal and contact terms keep it there.
+class HOTRACK_EXPORT HandSilhouetteTerm final : public EnergyTerm {
+ public:
+  /// κ, the fraction of σ that must be inside; default 0.5.
+  explicit HandSilhouetteTerm(double kappa = 0.5) : kappa_(kappa) {}
+  const char* name() const override { return "hand_silhouette"; }
+  double accumulate(const internal::PosedScene& scene, double weight,
+                    internal::SceneGradient* gradient) override;
+
+ private:
+  double kappa_;
+};
+
 /// The weights of Eq. (3)–(4) and §6, the paper's values as defaults. Each must be finite and
 /// >= 0; 0 leaves a term out.
 struct HOTRACK_EXPORT EnergyWeights {
@@ -314,6 +331,9 @@ struct HOTRACK_EXPORT EnergyWeights {
   /// w_f of the object's silhouette term (SilhouetteTerm, not in the paper), mm⁻²; default
   /// 0.002 (docs/accuracy.md).
   double silhouette = 0.002;
+  /// w_fh of the hand's silhouette term (HandSilhouetteTerm, not in the paper), mm⁻²; default
+  /// 0 (off) until measured (docs/accuracy.md).
+  double hand_silhouette = 0.0;
   /// ok, or an error naming the field ("weights.semantic = -1: must be finite and >= 0").
   Status validate() const;
 };

@@ -131,6 +131,8 @@ struct ProposalEnergies {
   double label = 0;  ///< E_label (Eq. 4), proposal 1's objective
   double val = 0;    ///< E_val (§6), the selection
   double alignment = 0, semantic = 0, joint_limits = 0, temporal = 0, contact = 0, occlusion = 0;
+  double silhouette = 0;       ///< E_f (SilhouetteTerm), unweighted like the others
+  double hand_silhouette = 0;  ///< E_fh (HandSilhouetteTerm)
   int evaluations = 0;  ///< energy evaluations the optimiser made
 };
 

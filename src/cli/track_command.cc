@@ -64,15 +64,16 @@ int fail(const std::string& message) {
   return 1;
 }
 
-const char* const kEnergyNames[] = {"align",    "label",        "val",
-                                    "alignment", "semantic",     "joint_limits",
-                                    "temporal", "contact",      "occlusion"};
+const char* const kEnergyNames[] = {"align",    "label",   "val",       "alignment",
+                                    "semantic", "joint_limits", "temporal", "contact",
+                                    "occlusion", "silhouette", "hand_silhouette"};
 const char* const kStageNames[] = {"segment",  "classify", "mixture", "visibility",
                                    "optimise", "initialise", "total"};
 
 double energyValue(const hotrack::ProposalEnergies& e, int i) {
-  const double values[] = {e.align,        e.label,    e.val,     e.alignment, e.semantic,
-                           e.joint_limits, e.temporal, e.contact, e.occlusion};
+  const double values[] = {e.align,      e.label,        e.val,      e.alignment,
+                           e.semantic,   e.joint_limits, e.temporal, e.contact,
+                           e.occlusion,  e.silhouette,   e.hand_silhouette};
   return values[i];
 }
 
@@ -163,10 +164,12 @@ hotrack::Status applyFlags(const TrackCliOptions& o, bool has_labels,
     if (key == "contact") target = &options->weights.contact;
     if (key == "occlusion") target = &options->weights.occlusion;
     if (key == "silhouette") target = &options->weights.silhouette;
+    if (key == "hand_silhouette") target = &options->weights.hand_silhouette;
     if (eq == std::string::npos || target == nullptr)
       return hotrack::invalidArgument("--weight " + w +
                                       ": must be NAME=VALUE with NAME limits, temporal, "
-                                      "semantic, contact, occlusion or silhouette");
+                                      "semantic, contact, occlusion, silhouette or "
+                                      "hand_silhouette");
     try {
       *target = std::stod(w.substr(eq + 1));
     } catch (const std::exception&) {
@@ -418,7 +421,7 @@ Command addTrackCommand(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--weight", o->weights,
                   "Set an energy weight, NAME=VALUE (limits, temporal, semantic, contact, "
-                  "occlusion); repeatable");
+                  "occlusion, silhouette, hand_silhouette); repeatable");
   sub->add_flag("--raw-alignment", o->raw_alignment,
                 "Ablation: E_a exactly as Eq. 5 (not normalised, β = 1) with the paper's weights");
   sub->add_flag("--no-semantic", o->no_semantic, "Ablation: w_s = 0");

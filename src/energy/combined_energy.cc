@@ -35,7 +35,10 @@ Expected<std::unique_ptr<CombinedEnergy>> CombinedEnergy::create(EnergyKind kind
     add(std::make_unique<OcclusionTerm>(), weights.occlusion);
   }
   // Both proposals, not E_val: the selection compares data fits (§6).
-  if (kind != EnergyKind::kVal) add(std::make_unique<SilhouetteTerm>(), weights.silhouette);
+  if (kind != EnergyKind::kVal) {
+    add(std::make_unique<SilhouetteTerm>(), weights.silhouette);
+    add(std::make_unique<HandSilhouetteTerm>(), weights.hand_silhouette);
+  }
   e->last_values_.assign(e->terms_.size(), 0.0);
   return e;
 }

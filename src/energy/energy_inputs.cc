@@ -146,7 +146,8 @@ Status EnergyWeights::validate() const {
                                                    {"weights.semantic", semantic},
                                                    {"weights.contact", contact},
                                                    {"weights.occlusion", occlusion},
-                                                   {"weights.silhouette", silhouette}};
+                                                   {"weights.silhouette", silhouette},
+                                                   {"weights.hand_silhouette", hand_silhouette}};
   for (const auto& [name, value] : fields) {
     if (!(std::isfinite(value) && value >= 0)) {
       return fieldError(name, value, "must be finite and >= 0");

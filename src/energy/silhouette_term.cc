@@ -1,5 +1,5 @@
-// E_f, the object's silhouette term (hotrack/energy.h): visible object Gaussians must project
-// inside the foreground. Bilinear in the signed distance image; its gradient is that of the
+// E_f and E_fh, the silhouette terms (hotrack/energy.h): visible object Gaussians and all hand
+// Gaussians must project inside the foreground. Bilinear in the signed distance image; its gradient is that of the
 // interpolation, so it is exact for the energy as evaluated.
 #include <algorithm>
 #include <cmath>
@@ -29,42 +29,64 @@ double sampleBilinear(const float* s, int w, int h, double u, double v, double* 
   return top + ay * (bottom - top);
 }
 
-}  // namespace
-
-double SilhouetteTerm::accumulate(const internal::PosedScene& scene, double weight,
-                                  internal::SceneGradient* gradient) {
-  const EnergyInputs& in = scene.inputs();
-  const float* sdf = in.silhouette_distance_px;
-  const CameraIntrinsics& cam = in.silhouette_camera;
-  if (sdf == nullptr || !scene.hasObject() || cam.width < 2 || cam.height < 2) return 0.0;
-  const internal::GaussianArrays g = scene.objectArrays().arrays();
-  const std::vector<Eigen::Vector3d>& means = scene.objectMeans();
+// One Gaussian's share w·r², r = κσ − s·z/f (mm): how far its disc of radius κσ reaches out of
+// the silhouette; its ∂/∂μ added to out (scaled by `weight`).
+double discOutside(const float* sdf, const CameraIntrinsics& cam, const Eigen::Vector3d& m,
+                   double sigma, double w, double kappa, double weight, double* out) {
+  if (w <= 0 || m.z() <= 1.0) return 0.0;
   const double f = 0.5 * (cam.fx + cam.fy);
-  double total = 0;
-  for (int i = 0; i < scene.objectCount(); ++i) {
-    const double w = g.weight[i];
-    if (w <= 0) continue;
-    const Eigen::Vector3d& m = means[std::size_t(i)];
-    if (m.z() <= 1.0) continue;
-    const double iz = 1.0 / m.z();
-    const double u = cam.fx * m.x() * iz + cam.cx, v = cam.fy * m.y() * iz + cam.cy;
-    double su = 0, sv = 0;
-    const double s = sampleBilinear(sdf, cam.width, cam.height, u, v, &su, &sv);
-    // r = κσ − s·z/f (mm): how far the disc of radius κσ reaches out of the silhouette.
-    const double r = kappa_ * std::sqrt(double(g.sigma2[i])) - s * m.z() / f;
-    if (r <= 0) continue;
-    total += w * r * r;
-    if (gradient == nullptr) continue;
+  const double iz = 1.0 / m.z();
+  const double u = cam.fx * m.x() * iz + cam.cx, v = cam.fy * m.y() * iz + cam.cy;
+  double su = 0, sv = 0;
+  const double s = sampleBilinear(sdf, cam.width, cam.height, u, v, &su, &sv);
+  const double r = kappa * sigma - s * m.z() / f;
+  if (r <= 0) return 0.0;
+  if (out != nullptr) {
     // ∂r/∂μ = −(z/f)(s_u ∂u/∂μ + s_v ∂v/∂μ) − (s/f) ∂z/∂μ.
     const double k = -m.z() / f;
     const double gx = k * su * cam.fx * iz;
     const double gy = k * sv * cam.fy * iz;
     const double gz = k * (-su * cam.fx * m.x() * iz * iz - sv * cam.fy * m.y() * iz * iz) - s / f;
-    double* out = gradient->objectMean(i);
     const double c = weight * 2.0 * w * r;
     out[0] += c * gx;
     out[1] += c * gy;
     out[2] += c * gz;
+  }
+  return w * r * r;
+}
+
+bool hasSilhouette(const EnergyInputs& in) {
+  return in.silhouette_distance_px != nullptr && in.silhouette_camera.width >= 2 &&
+         in.silhouette_camera.height >= 2;
+}
+
+}  // namespace
+
+double SilhouetteTerm::accumulate(const internal::PosedScene& scene, double weight,
+                                  internal::SceneGradient* gradient) {
+  const EnergyInputs& in = scene.inputs();
+  if (!hasSilhouette(in) || !scene.hasObject()) return 0.0;
+  const internal::GaussianArrays g = scene.objectArrays().arrays();
+  const std::vector<Eigen::Vector3d>& means = scene.objectMeans();
+  double total = 0;
+  for (int i = 0; i < scene.objectCount(); ++i) {
+    total += discOutside(in.silhouette_distance_px, in.silhouette_camera, means[std::size_t(i)],
+                         std::sqrt(double(g.sigma2[i])), g.weight[i], kappa_, weight,
+                         gradient != nullptr ? gradient->objectMean(i) : nullptr);
+  }
+  return total;
+}
+
+double HandSilhouetteTerm::accumulate(const internal::PosedScene& scene, double weight,
+                                      internal::SceneGradient* gradient) {
+  const EnergyInputs& in = scene.inputs();
+  if (!hasSilhouette(in)) return 0.0;
+  const HandKinematics& hand = scene.hand();
+  double total = 0;
+  for (int i = 0; i < kHandNumGaussians; ++i) {
+    const IsotropicGaussian& g = hand.gaussians[std::size_t(i)];
+    total += discOutside(in.silhouette_distance_px, in.silhouette_camera, g.mean, g.sigma, 1.0,
+                         kappa_, weight, gradient != nullptr ? gradient->handMean(i) : nullptr);
   }
   return total;
 }

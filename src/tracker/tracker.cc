@@ -38,6 +38,8 @@ struct Proposal {
   TemporalTerm temporal;
   ContactTerm contact;
   OcclusionTerm occlusion;
+  SilhouetteTerm silhouette;
+  HandSilhouetteTerm hand_silhouette;
   ScenePose pose;
   OptimizerReport report;
   ProposalEnergies energies;
@@ -193,9 +195,12 @@ void Tracker::Impl::fillEnergies(Proposal& p) {
   e.temporal = value(p.temporal);
   e.contact = value(p.contact);
   e.occlusion = value(p.occlusion);
+  e.silhouette = value(p.silhouette);
+  e.hand_silhouette = value(p.hand_silhouette);
+  const double silhouettes = w.silhouette * e.silhouette + w.hand_silhouette * e.hand_silhouette;
   e.align = e.alignment + w.limits * e.joint_limits + w.temporal * e.temporal +
-            w.contact * e.contact + w.occlusion * e.occlusion;
-  e.label = e.alignment + w.semantic * e.semantic + w.limits * e.joint_limits;
+            w.contact * e.contact + w.occlusion * e.occlusion + silhouettes;
+  e.label = e.alignment + w.semantic * e.semantic + w.limits * e.joint_limits + silhouettes;
   e.val = e.alignment + w.limits * e.joint_limits;
   for (Proposal::UserTerm& u : p.user_terms) {
     auto* pose_term = dynamic_cast<PoseTerm*>(u.term.get());
@@ -327,9 +332,11 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
   inputs.touches = touches.constraints().data();
   inputs.touch_count = static_cast<int>(touches.constraints().size());
   inputs.data_self_overlap = self_overlap;
-  if (has_object && options.weights.silhouette > 0) {
-    internal::foregroundSignedDistance(input.segmented().handDepthMm(),
-                                       input.segmented().objectDepthMm(), camera.width,
+  if ((has_object && options.weights.silhouette > 0) || options.weights.hand_silhouette > 0) {
+    const float* hand_mm = input.segmented().handDepthMm();
+    const float* object_mm = input.segmented().objectDepthMm();
+    internal::foregroundSignedDistance(hand_mm, object_mm != nullptr ? object_mm : hand_mm,
+                                       camera.width,
                                        camera.height, &silhouette_scratch, &silhouette);
     inputs.silhouette_distance_px = silhouette.data();
     inputs.silhouette_camera = camera;

@@ -198,6 +198,9 @@ TEST(EnergyOptionsValidate, MessagesNameTheField) {
   w = EnergyWeights{};
   w.silhouette = -1;
   EXPECT_ERROR_NAMES(w.validate(), "weights.silhouette");
+  w = EnergyWeights{};
+  w.hand_silhouette = std::nan("");
+  EXPECT_ERROR_NAMES(w.validate(), "weights.hand_silhouette");
 
   EnergyOptions o;
   EXPECT_TRUE(o.validate().ok());
@@ -325,6 +328,7 @@ TEST_F(EnergyInputsTest, CombinedValueIsTheWeightedSumOfItsTerms) {
   w.temporal = 0.2;
   w.contact = 1e-6;
   w.occlusion = 2.0;
+  w.hand_silhouette = 0.003;
   w.semantic = 1e-6;
   for (EnergyKind kind : {EnergyKind::kAlign, EnergyKind::kLabel, EnergyKind::kVal}) {
     auto e = CombinedEnergy::create(kind, w);
@@ -345,6 +349,7 @@ TEST_F(EnergyInputsTest, CombinedValueIsTheWeightedSumOfItsTerms) {
       if (name == "contact") alone = std::make_unique<ContactTerm>();
       if (name == "occlusion") alone = std::make_unique<OcclusionTerm>();
       if (name == "silhouette") alone = std::make_unique<SilhouetteTerm>();
+      if (name == "hand_silhouette") alone = std::make_unique<HandSilhouetteTerm>();
       ASSERT_NE(alone, nullptr) << name;
       double v = 0;
       std::array<double, kSceneNumParams> gi{};

@@ -4,6 +4,8 @@
 // distance image, where bilinear interpolation has no kinks.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <random>
 #include <vector>
 
 #include "hotrack/energy.h"
@@ -106,6 +108,51 @@ TEST(SilhouetteTerm, GradientMatchesCentralDifferences) {
   auto report = checkGradient(term, s.inputs(), p, o);
   ASSERT_TRUE(report.ok()) << report.status().toString();
   EXPECT_TRUE(report->passed) << report->summary();
+}
+
+// The hand's term: 0 with the hand well inside, growing as it moves out; its gradient (through
+// the kinematic chain, all 26 hand DOFs) matches central differences at random poses straddling
+// the edge.
+double handEnergyAt(const Scene& s, double x_mm) {
+  ScenePose p = s.pose;
+  p.hand.translation.x() = x_mm;
+  HandSilhouetteTerm term;
+  double e = -1;
+  EXPECT_TRUE(term.evaluate(s.inputs(), p, &e, nullptr).ok());
+  return e;
+}
+
+TEST(HandSilhouetteTerm, ZeroInsideGrowingOutside) {
+  const Scene s(1.0);
+  // Column 200 at the hand's 500 mm: x ≈ 178 mm.
+  EXPECT_EQ(handEnergyAt(s, -150), 0.0);
+  const double a = handEnergyAt(s, 120), b = handEnergyAt(s, 180), c = handEnergyAt(s, 240);
+  EXPECT_GT(b, a);
+  EXPECT_GT(c, b);
+  EXPECT_GT(b, 0.0);
+}
+
+TEST(HandSilhouetteTerm, GradientMatchesCentralDifferences) {
+  const Scene s(0.5);
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> angle(-0.3, 0.3), x(60, 200);
+  HandSilhouetteTerm term;
+  GradientCheckOptions o;
+  o.tolerance = 1e-5;
+  int active = 0;
+  for (int k = 0; k < 20; ++k) {
+    ScenePose p = s.pose;
+    p.hand.translation.x() = x(random);
+    p.hand.rotation = Eigen::AngleAxisd(angle(random), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    for (int a = 0; a < kHandNumAngles; ++a) p.hand.angles[std::size_t(a)] = 0.5 * angle(random) + 0.2;
+    double e = 0;
+    ASSERT_TRUE(term.evaluate(s.inputs(), p, &e, nullptr).ok());
+    active += e > 0 ? 1 : 0;
+    auto report = checkGradient(term, s.inputs(), p, o);
+    ASSERT_TRUE(report.ok()) << report.status().toString();
+    EXPECT_TRUE(report->passed) << "state " << k << ": " << report->summary();
+  }
+  EXPECT_GE(active, 10);
 }
 
 TEST(ForegroundSignedDistance, PositiveInsideNegativeOutside) {
