@@ -14,7 +14,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 hotrack=${HOTRACK:-"${BUILD_DIR:-$root/build}/bin/hotrack"}
 out=${1:-"$root/out/accuracy"}
 frames=${FRAMES:-0}
-configs=${CONFIGS:-"full forest no-viewpoint data-only no-semantic no-occlusion no-contact no-temporal align-only label-only raw-eq5 lbfgs from-truth"}
+configs=${CONFIGS:-"full forest no-viewpoint data-only no-semantic no-occlusion no-contact no-object-turns no-temporal align-only label-only raw-eq5 lbfgs from-truth"}
 
 flags_of() {
   case "$1" in
@@ -25,6 +25,7 @@ flags_of() {
     no-semantic) echo "--no-semantic" ;;
     no-occlusion) echo "--no-occlusion" ;;
     no-contact) echo "--no-contact" ;;
+    no-object-turns) echo "--no-object-turns" ;;  # without the object's quarter-turn check
     no-temporal) echo "--no-temporal" ;;
     raw-eq5) echo "--raw-alignment" ;;  # E_a as Eq. 5 is written: mm³, β = 1
     align-only) echo "--proposals align" ;;

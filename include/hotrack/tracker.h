@@ -91,6 +91,13 @@ struct HOTRACK_EXPORT TrackerOptions {
   /// λ of Eq. (2): the label proposal wins when E_val(X1) < λ E_val(X0); >= 1 favours it;
   /// [0.5, 2], default 1.003 (§6).
   double label_preference = 1.003;
+  /// After the selection, try the object turned a quarter turn about each of its axes (both
+  /// ways) and keep the turn when E_val falls by more than object_turn_margin of itself: a box
+  /// tracked onto its wrong face is a local minimum that 10 gradient steps do not leave. Not
+  /// in the paper; default true (docs/accuracy.md: combined 17.6 → 14.1 mm with oracle labels).
+  bool object_turns = true;
+  /// The relative E_val gain a turn needs; [0, 1], default 0.05.
+  double object_turn_margin = 0.05;
   /// Run the two proposals on two threads (the calling one and a worker the tracker owns);
   /// default true. False runs them one after the other on the calling thread.
   bool two_threads = true;
@@ -165,6 +172,8 @@ struct HOTRACK_EXPORT TrackResult {
   int hand_data_gaussians = 0;
   int object_data_gaussians = 0;
   int touches = 0;  ///< size of the contact set T used
+  /// The object's quarter-turn check (TrackerOptions::object_turns) turned it this frame.
+  bool object_turned = false;
   StageTimes ms;
 };
 

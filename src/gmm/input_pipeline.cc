@@ -52,10 +52,11 @@ Status InputPipeline::buildMixtures(const PartHistogramView* histograms) {
         const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
         if (filtered_hand_depth_[i] <= 0.0f) continue;
         const float* bins = histograms->data + i * kNumPartLabels;
-        int best = 0;
-        for (int k = 1; k < kNumPartLabels; ++k)
-          if (bins[k] > bins[best]) best = k;
-        if (best == int(PartLabel::kBackground) || best == int(PartLabel::kArm))
+        // The hand's probability is the sum over its parts (layer two splits layer one's
+        // P(hand) among them): a pixel at P(hand) 0.7 spread over two parts is still hand.
+        float hand = 0.0f;
+        for (int k = int(PartLabel::kPalm); k <= int(PartLabel::kLittle); ++k) hand += bins[k];
+        if (bins[int(PartLabel::kBackground)] >= hand || bins[int(PartLabel::kArm)] >= hand)
           filtered_hand_depth_[i] = 0.0f;
       }
     }

@@ -300,4 +300,45 @@ Status initialiseScene(const InitOptions& options, InitWorkspace& ws,
   return Status();
 }
 
+Status turnObjectIfBetter(InitWorkspace& ws, double margin, ScenePose* pose, bool* turned) {
+  *turned = false;
+  if (ws.object_model == nullptr || ws.object_model->empty() || ws.object_data == nullptr ||
+      ws.object_data->empty() || ws.object_model->shape().shape == ObjectShape::kSphere) {
+    return Status();
+  }
+  double best = 0;
+  HOTRACK_RETURN_IF_ERROR(evaluateHypothesis(ws, pose, nullptr, &best));
+  if (!std::isfinite(best)) return Status();
+  const double start = best;
+  const Eigen::Matrix3d r0 = pose->object.rotation;
+  const Eigen::Vector3d view = pose->object.translation.normalized();
+  const double extent0 = halfExtentAlong(ws.object_model->shape(), r0, view);
+  ScenePose candidate = *pose;
+  RigidPose best_object = pose->object;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (double sign : {1.0, -1.0}) {
+      const Eigen::Matrix3d r =
+          r0 * Eigen::AngleAxisd(sign * 1.5707963267948966, Eigen::Vector3d::Unit(axis))
+                   .toRotationMatrix();
+      // The centre stays behind the visible surface: moved along the view by the change of
+      // the object's extent toward the camera.
+      candidate.object.rotation = r;
+      candidate.object.translation =
+          pose->object.translation +
+          (halfExtentAlong(ws.object_model->shape(), r, view) - extent0) * view;
+      double val = 0;
+      HOTRACK_RETURN_IF_ERROR(evaluateHypothesis(ws, &candidate, nullptr, &val));
+      if (std::isfinite(val) && val < best) {
+        best = val;
+        best_object = candidate.object;
+      }
+    }
+  }
+  if (best < start - margin * std::abs(start)) {
+    pose->object = best_object;
+    *turned = true;
+  }
+  return Status();
+}
+
 }  // namespace hotrack::internal

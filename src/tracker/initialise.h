@@ -46,6 +46,12 @@ Status searchObjectPose(InitWorkspace& ws, RigidPose* pose);
 Status initialiseScene(const InitOptions& options, InitWorkspace& ws,
                        const RigidPose& object_pose, ScenePose* best, double* best_val);
 
+/// Tries the object turned a quarter turn about each of its axes (both ways), its centre kept
+/// behind the visible surface; keeps the turn whose E_val (visibility at each candidate) is
+/// lowest, when it beats the pose's own by more than margin·|E_val|. A box tracked onto its
+/// wrong face is a local minimum that gradient steps do not leave. Spheres are skipped.
+Status turnObjectIfBetter(InitWorkspace& ws, double margin, ScenePose* pose, bool* turned);
+
 /// Fills EnergyInputs' visibility from `ws.visibility` computed at `pose`.
 Status computeVisibility(InitWorkspace& ws, const ScenePose& pose);
 

@@ -239,6 +239,7 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
   result->frame_index = frame.index;
   result->proposals = {};
   result->touches = 0;
+  result->object_turned = false;
   const CameraIntrinsics& camera = options.camera;
   HOTRACK_RETURN_IF_ERROR(frame.validate(camera.width, camera.height).withContext("frame"));
 
@@ -365,13 +366,18 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
       proposals[1]->energies.val < options.label_preference * proposals[0]->energies.val) {
     chosen = 1;
   }
-  result->ms.optimise = msSince(t);
   for (int k = 0; k < 2; ++k) {
     const bool ran = k == 0 ? run0 : run1;
     if (ran) result->proposals[std::size_t(k)] = proposals[k]->energies;
   }
   result->chosen_proposal = chosen;
-  const ScenePose& best = proposals[chosen]->pose;
+  ScenePose& best = proposals[chosen]->pose;
+  result->object_turned = false;
+  if (has_object && options.object_turns) {
+    HOTRACK_RETURN_IF_ERROR(internal::turnObjectIfBetter(ws, options.object_turn_margin, &best,
+                                                         &result->object_turned));
+  }
+  result->ms.optimise = msSince(t);
 
   // 7: confidence, loss, history.
   result->confidence = std::clamp(proposals[chosen]->similarity, 0.0, 1.0);

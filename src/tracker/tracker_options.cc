@@ -61,6 +61,9 @@ Status TrackerOptions::validate() const {
     return fieldError("tracker.lost_confidence", lost_confidence, "must be in [0, 1]");
   }
   HOTRACK_RETURN_IF_ERROR(checkIntRange("tracker.lost_frames", lost_frames, 1, 1000));
+  if (!(object_turn_margin >= 0.0 && object_turn_margin <= 1.0)) {
+    return fieldError("tracker.object_turn_margin", object_turn_margin, "must be in [0, 1]");
+  }
   if (part_classifier != PartClassifierChoice::kForest &&
       part_classifier != PartClassifierChoice::kNone) {
     return invalidArgument("tracker.part_classifier: unknown value");

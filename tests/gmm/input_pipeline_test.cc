@@ -81,6 +81,37 @@ TEST(InputPipeline, HistogramsLabelTheHandOnly) {
   EXPECT_TRUE(pipeline.handMixture().empty());
 }
 
+// Layer one's decision: a pixel is hand when its parts together outweigh arm and background,
+// however layer two splits them. Left half: P(hand) 0.6 over two parts (0.3 each) against
+// P(arm) 0.4: hand. Right half: parts 0.2 + 0.2 against arm 0.6: not hand.
+TEST(InputPipeline, HandPixelsAreThoseWhosePartsOutweighTheArm) {
+  const int w = 64, h = 48;
+  const hotrack_test::SyntheticScene scene = hotrack_test::makeScene(w, h);
+  std::vector<float> hist(std::size_t(w) * h * hotrack::kNumPartLabels, 0.0f);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      float* b = hist.data() + (std::size_t(y) * w + x) * hotrack::kNumPartLabels;
+      const bool left = x < w / 2;
+      b[int(hotrack::PartLabel::kArm)] = left ? 0.4f : 0.6f;
+      b[int(hotrack::PartLabel::kIndex)] = left ? 0.3f : 0.2f;
+      b[int(hotrack::PartLabel::kMiddle)] = left ? 0.3f : 0.2f;
+    }
+  }
+  InputPipeline pipeline;
+  ASSERT_TRUE(pipeline.segment(scene.view(), scene.camera, blueBall()).ok());
+  const hotrack::PartHistogramView view{hist.data(), w, h};
+  ASSERT_TRUE(pipeline.buildMixtures(&view).ok());
+  const hotrack::DataMixture& hand = pipeline.handMixture();
+  ASSERT_FALSE(hand.empty());
+  int left = 0, right = 0;
+  for (int i = 0; i < hand.size(); ++i) {
+    const double u = scene.camera.fx * hand.x()[i] / hand.z()[i] + scene.camera.cx;
+    (u < w / 2.0 ? left : right) += hand.pixelCount()[i];
+  }
+  EXPECT_GT(left, 0);
+  EXPECT_EQ(right, 0);
+}
+
 TEST(InputPipeline, AllZeroDepthIsNotFoundWithEmptyMixtures) {
   hotrack_test::SyntheticScene scene = hotrack_test::makeScene(64, 48);
   InputPipeline pipeline;

@@ -149,6 +149,8 @@ TEST(TrackerCreate, EachBadOptionIsAnErrorNamingIt) {
       {"tracker.label_preference", [](TrackerOptions& o) { o.label_preference = 2.5; }},
       {"tracker.lost_confidence", [](TrackerOptions& o) { o.lost_confidence = 1.5; }},
       {"tracker.lost_confidence", [&](TrackerOptions& o) { o.lost_confidence = nan; }},
+      {"tracker.object_turn_margin", [](TrackerOptions& o) { o.object_turn_margin = -0.1; }},
+      {"tracker.object_turn_margin", [&](TrackerOptions& o) { o.object_turn_margin = nan; }},
       {"tracker.lost_frames", [](TrackerOptions& o) { o.lost_frames = 0; }},
       {"tracker.proposals", [](TrackerOptions& o) { o.proposals = static_cast<ProposalMode>(9); }},
       {"optimizer.iterations", [](TrackerOptions& o) { o.optimizer.iterations = 0; }},
@@ -264,6 +266,38 @@ TEST(TrackerModels, TheHandModelMovesTheReportedKeypoints) {
   const double normal = spread(1.0), large = spread(2.0);
   std::printf("wrist to middle tip: scale 1 %.1f mm, scale 2 %.1f mm\n", normal, large);
   EXPECT_GT(large, 1.5 * normal);
+}
+
+// A box started a quarter turn off (about each of its axes in turn, the hand at its true pose)
+// is turned back by the quarter-turn check (not refitted in the same frame: the next one
+// does); without it, it stays on the wrong face.
+TEST(TrackerObject, AQuarterTurnedBoxIsTurnedBack) {
+  static const GeneratedSequence s(BenchmarkSequence::kRigid, 1);
+  for (bool turns : {true, false}) {
+    TrackerOptions options = TrackerOptions::forSequence(s.info);
+    options.part_classifier = PartClassifierChoice::kNone;
+    options.object_turns = turns;
+    std::unique_ptr<Tracker> tracker = trackerFor(s, options);
+    ASSERT_NE(tracker, nullptr);
+    for (int axis = 0; axis < 3; ++axis) {
+      ScenePose start = s.truePose(0);
+      start.object.rotation = start.object.rotation *
+                              Eigen::AngleAxisd(1.5707963, Eigen::Vector3d::Unit(axis)).matrix();
+      ASSERT_TRUE(tracker->setPose(start).ok());
+      TrackResult r;
+      ASSERT_TRUE(tracker->track(s.frames[0].view(), &r).ok());
+      auto e = frameError(s, 0, r);
+      ASSERT_TRUE(e.ok() && e->corners_mm);
+      std::printf("turns %d, a quarter turn about axis %d: corners %.1f mm, turned %d\n", turns,
+                  axis, *e->corners_mm, r.object_turned);
+      EXPECT_EQ(r.object_turned, turns) << axis;
+      if (turns) {
+        EXPECT_LT(*e->corners_mm, 20.0) << axis;
+      } else {
+        EXPECT_GT(*e->corners_mm, 40.0) << axis;
+      }
+    }
+  }
 }
 
 TEST(TrackerModels, AnEmptyObjectModelTracksTheHandOnly) {
