@@ -150,6 +150,7 @@ struct Config {
   bool two_threads = true;
   OptimizerKind optimizer = OptimizerKind::kGradientDescent;
   bool oracle = false;  // the sequence's labels instead of the shipped forests
+  bool object_turns = true;  // TrackerOptions::object_turns
 };
 
 // A tracker as `hotrack track` builds one for the sequence: its options, the box model and the
@@ -159,6 +160,7 @@ Expected<std::unique_ptr<Tracker>> makeTracker(const SequenceData& data, const C
   options.two_threads = config.two_threads;
   options.optimizer.kind = config.optimizer;
   if (config.oracle) options.part_classifier = PartClassifierChoice::kNone;
+  options.object_turns = config.object_turns;
   auto tracker = Tracker::create(options);
   if (!tracker) return tracker.status();
   auto object = ObjectModel::fromShape(data.info.object);
@@ -251,7 +253,7 @@ void setStageCounters(benchmark::State& state, const std::vector<StageTimes>& ti
 
 std::string configKey(const Config& c) {
   return std::string(benchmarkSequenceName(c.kind)) + "/" + (c.two_threads ? "2" : "1") + "/" +
-         (c.optimizer == OptimizerKind::kLbfgs ? "lbfgs" : "gd") + (c.oracle ? "/oracle" : "");
+         (c.optimizer == OptimizerKind::kLbfgs ? "lbfgs" : "gd") + (c.oracle ? "/oracle" : "") + (c.object_turns ? "" : "/no_turns");
 }
 
 void BM_Track(benchmark::State& state, Config config) {
@@ -357,6 +359,12 @@ void registerAll() {
     // The oracle's labels instead of the forests: what the classifier costs and changes.
     const Config oracle{kind, true, OptimizerKind::kGradientDescent, true};
     benchmark::RegisterBenchmark(("BM_Track/" + configKey(oracle)).c_str(), BM_Track, oracle)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->MeasureProcessCPUTime();
+    // Without the object's quarter-turn check: what it costs per frame.
+    const Config no_turns{kind, true, OptimizerKind::kGradientDescent, false, false};
+    benchmark::RegisterBenchmark(("BM_Track/" + configKey(no_turns)).c_str(), BM_Track, no_turns)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime()
         ->MeasureProcessCPUTime();
