@@ -61,10 +61,13 @@ struct Scene {
   }
 };
 
-double energyAt(const Scene& s, double x_mm) {
+// The term's value with the object (or, with `hand`, the hand) moved to x = x_mm.
+double energyAt(const Scene& s, double x_mm, bool hand = false) {
   ScenePose p = s.pose;
-  p.object.translation.x() = x_mm;
-  SilhouetteTerm term;
+  (hand ? p.hand.translation : p.object.translation).x() = x_mm;
+  SilhouetteTerm object_term;
+  HandSilhouetteTerm hand_term;
+  EnergyTerm& term = hand ? static_cast<EnergyTerm&>(hand_term) : object_term;
   double e = -1;
   EXPECT_TRUE(term.evaluate(s.inputs(), p, &e, nullptr).ok());
   return e;
@@ -113,14 +116,7 @@ TEST(SilhouetteTerm, GradientMatchesCentralDifferences) {
 // The hand's term: 0 with the hand well inside, growing as it moves out; its gradient (through
 // the kinematic chain, all 26 hand DOFs) matches central differences at random poses straddling
 // the edge.
-double handEnergyAt(const Scene& s, double x_mm) {
-  ScenePose p = s.pose;
-  p.hand.translation.x() = x_mm;
-  HandSilhouetteTerm term;
-  double e = -1;
-  EXPECT_TRUE(term.evaluate(s.inputs(), p, &e, nullptr).ok());
-  return e;
-}
+double handEnergyAt(const Scene& s, double x_mm) { return energyAt(s, x_mm, true); }
 
 TEST(HandSilhouetteTerm, ZeroInsideGrowingOutside) {
   const Scene s(1.0);
