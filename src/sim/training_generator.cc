@@ -286,7 +286,8 @@ Status TrainingImageGenerator::generate(std::int64_t index, TrainingImage* out) 
     const Eigen::Vector3d to_camera = (-centre).normalized();
 
     // Orientation: the direction to the camera, in the hand's frame, within the viewpoint's
-    // class; a random roll about it, the forearm not pointing at the camera.
+    // class; a random roll about it, the forearm at most about 37° toward the camera (z > −0.6:
+    // in Grasp1 it comes down toward the camera at up to 29°, z ≈ −0.48).
     Eigen::Vector3d axis;
     switch (viewpoint) {
       case HandViewpoint::kFront: axis = Eigen::Vector3d(0, 0, 1); break;
@@ -303,7 +304,7 @@ Status TrainingImageGenerator::generate(std::int64_t index, TrainingImage* out) 
       pose.rotation = r;
       pose.translation = centre - r * palmCentreLocal(model);
       const Eigen::Vector3d forearm = -r.col(1);
-      oriented = forearm.z() > -0.3 && classifyHandViewpoint(model, pose) == viewpoint;
+      oriented = forearm.z() > -0.6 && classifyHandViewpoint(model, pose) == viewpoint;
     }
     scene.hand_pose = pose;
     if (!oriented) continue;

@@ -193,6 +193,24 @@ TEST(TrainingGenerator, TablesLieUnderTheHandInsideTheDepthCut) {
   EXPECT_NE(with.validate().message().find("table_probability"), std::string::npos);
 }
 
+// The forearm may come toward the camera (as in Grasp1, where it does at up to 29°), but never
+// more than about 37° (z > −0.6), where it would hide the hand.
+TEST(TrainingGenerator, ForearmsComeTowardTheCameraWithinALimit) {
+  TrainingSetOptions options = smallOptions();
+  options.noise = false;
+  auto generator = TrainingImageGenerator::create(options);
+  ASSERT_TRUE(generator.ok());
+  TrainingImage image;
+  int toward = 0;
+  for (int i = 0; i < 80; ++i) {
+    ASSERT_TRUE(generator->generate(i, &image).ok());
+    const double z = -image.hand_pose.rotation.col(1).z();
+    EXPECT_GT(z, -0.6) << "image " << i;
+    toward += z < -0.3 ? 1 : 0;
+  }
+  EXPECT_GE(toward, 4);
+}
+
 TEST(TrainingGenerator, SameOptionsSameImages) {
   TrainingSetOptions options = smallOptions();
   auto a = TrainingImageGenerator::create(options);
