@@ -98,7 +98,7 @@ Status Tracker::Impl::build() {
   // The silhouette's buffers for the whole image, so that no frame allocates them.
   const std::size_t pixels = std::size_t(options.camera.width) * std::size_t(options.camera.height);
   silhouette.reserve(pixels);
-  silhouette_scratch.reserve(pixels);
+  silhouette_scratch.reserve(2 * pixels);
   for (int k = 0; k < 2; ++k) {
     proposals[k] = std::make_unique<Proposal>(options.energy);
     auto objective = CombinedEnergy::create(k == 0 ? EnergyKind::kAlign : EnergyKind::kLabel,
@@ -337,8 +337,8 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
     const float* hand_mm = input.segmented().handDepthMm();
     const float* object_mm = input.segmented().objectDepthMm();
     internal::foregroundSignedDistance(hand_mm, object_mm != nullptr ? object_mm : hand_mm,
-                                       camera.width,
-                                       camera.height, &silhouette_scratch, &silhouette);
+                                       camera.width, camera.height, input.segmented().roi(),
+                                       &silhouette_scratch, &silhouette);
     inputs.silhouette_distance_px = silhouette.data();
     inputs.silhouette_camera = camera;
   }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -157,13 +158,42 @@ TEST(ForegroundSignedDistance, PositiveInsideNegativeOutside) {
       scratch;
   for (int y = 10; y < 20; ++y)
     for (int x = 10; x < 20; ++x) (x < 15 ? hand : object)[std::size_t(y * w + x)] = 400.0f;
-  internal::foregroundSignedDistance(hand.data(), object.data(), w, h, &scratch, &sdf);
+  internal::foregroundSignedDistance(hand.data(), object.data(), w, h, PixelRect{}, &scratch,
+                                     &sdf);
   ASSERT_EQ(sdf.size(), std::size_t(w * h));
   EXPECT_FLOAT_EQ(sdf[std::size_t(10 * w + 10)], 0.5f);   // a corner of the square, inside
   EXPECT_FLOAT_EQ(sdf[std::size_t(15 * w + 9)], -0.5f);   // just left of it
   EXPECT_FLOAT_EQ(sdf[std::size_t(15 * w + 14)], 4.5f);   // the hand–object seam is inside
   EXPECT_FLOAT_EQ(sdf[std::size_t(15 * w + 25)], -5.5f);  // six columns right of it
   EXPECT_LT(sdf[0], -10.0f);
+}
+
+// Over the segmentation's region grown by 24 px the values are those of the whole image; beyond
+// it they keep falling with the distance, close to the whole image's (both are chamfer-like).
+TEST(ForegroundSignedDistance, TheRegionGivesTheWholeImagesValuesNearTheForeground) {
+  const int w = 160, h = 120;
+  std::vector<float> hand(std::size_t(w * h), 0.0f), object(std::size_t(w * h), 0.0f), full,
+      part, scratch;
+  for (int y = 50; y < 62; ++y)
+    for (int x = 70; x < 84; ++x) hand[std::size_t(y * w + x)] = 500.0f;
+  const PixelRect roi{62, 42, 30, 28};  // the square's box grown by 8, as the segmentation's
+  internal::foregroundSignedDistance(hand.data(), object.data(), w, h, PixelRect{}, &scratch,
+                                     &full);
+  internal::foregroundSignedDistance(hand.data(), object.data(), w, h, roi, &scratch, &part);
+  ASSERT_EQ(part.size(), full.size());
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = std::size_t(y * w + x);
+      const bool near = x >= 38 && x < 116 && y >= 18 && y < 94;
+      if (near) {
+        ASSERT_EQ(part[i], full[i]) << x << ", " << y;
+      } else {
+        ASSERT_LT(part[i], -20.0f) << x << ", " << y;
+        ASSERT_NEAR(part[i], full[i], 0.1 * std::abs(full[i])) << x << ", " << y;
+      }
+    }
+  }
+  EXPECT_LT(part[0], part[std::size_t(20 * w + 20)]);  // falling away from the region
 }
 
 }  // namespace
