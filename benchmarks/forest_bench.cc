@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_support.h"
 #include "energy/pair_kernels.h"
 #include "forest/forest_inference.h"
 #include "forest/forest_io.h"
@@ -226,60 +227,14 @@ void runForest(benchmark::State& state, const Case* c, Method method) {
   state.SetItemsProcessed(state.iterations() * count);
 }
 
-// The console reporter, keeping each benchmark's fastest real time per iteration (ns) so that
-// the ratio printed after the run comes from the very runs shown. Without colour: a reporter
-// passed in is not configured by --benchmark_color.
-class CapturingReporter : public benchmark::ConsoleReporter {
- public:
-  CapturingReporter() : ConsoleReporter(OO_Tabular) {}
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& run : runs) {
-      if (run.run_type != Run::RT_Iteration || run.error_occurred) continue;
-      const double to_ns = 1e9 / benchmark::GetTimeUnitMultiplier(run.time_unit);
-      // Without the "/real_time" suffix.
-      std::string name = run.benchmark_name();
-      const std::size_t suffix = name.rfind("/real_time");
-      if (suffix != std::string::npos) name.erase(suffix);
-      keepFastest(real_ns, name, run.GetAdjustedRealTime() * to_ns);
-      keepFastest(cpu_ns, name, run.GetAdjustedCPUTime() * to_ns);
-    }
-    ConsoleReporter::ReportRuns(runs);
-  }
-  std::map<std::string, double> real_ns, cpu_ns;
-
- private:
-  static void keepFastest(std::map<std::string, double>& times, const std::string& name,
-                          double ns) {
-    auto [it, inserted] = times.emplace(name, ns);
-    if (!inserted && ns < it->second) it->second = ns;
-  }
-};
-
 std::string benchName(const Case& c, const char* method) {
   return "forest/" + c.name + "/" + method;
-}
-
-// Forces the target named by HOTRACK_KERNEL_TARGET; false if it names none available.
-bool forceTargetFromEnvironment() {
-  const char* wanted = std::getenv("HOTRACK_KERNEL_TARGET");
-  if (wanted == nullptr || *wanted == '\0') return true;
-  for (const std::int64_t t : availableKernelTargets()) {
-    if (std::strcmp(kernelTargetName(t), wanted) == 0) {
-      forceKernelTarget(t);
-      return true;
-    }
-  }
-  std::fprintf(stderr, "HOTRACK_KERNEL_TARGET=%s is not an available target; available:", wanted);
-  for (const std::int64_t t : availableKernelTargets())
-    std::fprintf(stderr, " %s", kernelTargetName(t));
-  std::fprintf(stderr, "\n");
-  return false;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (!forceTargetFromEnvironment()) return 1;
+  if (!hotrack_bench::forceTargetFromEnvironment()) return 1;
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   if (!makeSetup(setup())) return 1;
@@ -299,7 +254,7 @@ int main(int argc, char** argv) {
   }
   benchmark::AddCustomContext("kernel_target", activeForestTarget());
   benchmark::AddCustomContext("lanes", std::to_string(forestLanes()));
-  CapturingReporter reporter;
+  hotrack_bench::CapturingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   for (const auto& c : setup().cases) {

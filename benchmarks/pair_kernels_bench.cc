@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_support.h"
 #include "energy/pair_kernels.h"
 
 namespace {
@@ -99,31 +100,6 @@ BENCHMARK(BM_OverlapRowsGrad)->Apply(sizes);
 BENCHMARK(BM_SemanticRowsGrad)->Apply(sizes);
 BENCHMARK(BM_ExpSum)->Apply(sizes);
 
-// The console reporter, also keeping each benchmark's fastest real and CPU time per iteration
-// (ns), so the floor ratio comes from the very runs printed. Without colour: a reporter passed
-// in is not configured by --benchmark_color.
-class CapturingReporter : public benchmark::ConsoleReporter {
- public:
-  CapturingReporter() : ConsoleReporter(OO_Tabular) {}
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& run : runs) {
-      if (run.run_type != Run::RT_Iteration || run.error_occurred) continue;
-      const double to_ns = 1e9 / benchmark::GetTimeUnitMultiplier(run.time_unit);
-      keepFastest(real_ns, run.benchmark_name(), run.GetAdjustedRealTime() * to_ns);
-      keepFastest(cpu_ns, run.benchmark_name(), run.GetAdjustedCPUTime() * to_ns);
-    }
-    ConsoleReporter::ReportRuns(runs);
-  }
-  std::map<std::string, double> real_ns, cpu_ns;
-
- private:
-  static void keepFastest(std::map<std::string, double>& times, const std::string& name,
-                          double ns) {
-    auto [it, inserted] = times.emplace(name, ns);
-    if (!inserted && ns < it->second) it->second = ns;
-  }
-};
-
 // Prints overlapRows-with-gradient time / expSum time at 94×600, if both ran.
 void printRatio(const char* label, const std::map<std::string, double>& times) {
   const auto grad = times.find("BM_OverlapRowsGrad/rows:94/cols:600");
@@ -133,31 +109,14 @@ void printRatio(const char* label, const std::map<std::string, double>& times) {
   }
 }
 
-// Forces the target named by HOTRACK_KERNEL_TARGET; false if it names none available.
-bool forceTargetFromEnvironment() {
-  const char* wanted = std::getenv("HOTRACK_KERNEL_TARGET");
-  if (wanted == nullptr || *wanted == '\0') return true;
-  for (const std::int64_t t : hotrack::internal::availableKernelTargets()) {
-    if (std::strcmp(hotrack::internal::kernelTargetName(t), wanted) == 0) {
-      hotrack::internal::forceKernelTarget(t);
-      return true;
-    }
-  }
-  std::fprintf(stderr, "HOTRACK_KERNEL_TARGET=%s is not an available target; available:", wanted);
-  for (const std::int64_t t : hotrack::internal::availableKernelTargets())
-    std::fprintf(stderr, " %s", hotrack::internal::kernelTargetName(t));
-  std::fprintf(stderr, "\n");
-  return false;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (!forceTargetFromEnvironment()) return 1;
+  if (!hotrack_bench::forceTargetFromEnvironment()) return 1;
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::AddCustomContext("kernel_target", hotrack::internal::activeKernelTarget());
-  CapturingReporter reporter;
+  hotrack_bench::CapturingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   printRatio("pair-kernel-floor-ratio", reporter.real_ns);

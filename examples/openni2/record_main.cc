@@ -54,26 +54,21 @@ int main(int argc, char** argv) {
   scene_flags.add(app);
   CLI11_PARSE(app, argc, argv);
 
-  auto options = source_flags.toOptions(source);
-  if (!options) return fail(options.status());
-  auto opened = hotrack_openni2::OpenNi2Source::open(*options);
+  auto opened = source_flags.open(source);
   if (!opened) return fail(opened.status());
   hotrack_openni2::OpenNi2Source& src = **opened;
   std::printf("openni2_record: %s\n", src.description().c_str());
 
-  hotrack::SequenceInfo info;
-  info.fps = src.fps();
-  info.depth_scale_mm = src.depthScaleMm();
-  info.camera = src.intrinsics();
-  hotrack::Status status = scene_flags.apply(&info);
-  if (!status.ok()) return fail(status);
+  auto described = scene_flags.describe(src);
+  if (!described) return fail(described.status());
+  const hotrack::SequenceInfo& info = *described;
   auto writer = hotrack::SequenceWriter::create(out, info);
   if (!writer) return fail(writer.status());
 
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   hotrack::RgbdFrame frame;
-  hotrack::Status read_error;
+  hotrack::Status status, read_error;
   while (!g_stop && (frames == 0 || (*writer)->framesWritten() < frames)) {
     status = src.next(&frame);
     if (status.code() == hotrack::StatusCode::kEndOfStream) break;
@@ -93,7 +88,7 @@ int main(int argc, char** argv) {
               "without a colour frame within %g ms; colour frames passed over %lld; largest "
               "depth-colour skew %.1f ms)\n",
               (long long)(*writer)->framesWritten(), out.c_str(), (long long)stats.depth_read,
-              (long long)stats.depth_dropped, options->max_skew_ms, (long long)stats.color_dropped,
+              (long long)stats.depth_dropped, source_flags.max_skew_ms, (long long)stats.color_dropped,
               stats.max_skew_ms);
   if (!read_error.ok()) return fail(read_error);
   return 0;

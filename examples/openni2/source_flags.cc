@@ -64,6 +64,23 @@ hotrack::Expected<OpenNi2Options> SourceFlags::toOptions(const std::string& sour
   return o;
 }
 
+hotrack::Expected<std::unique_ptr<OpenNi2Source>> SourceFlags::open(
+    const std::string& source) const {
+  auto options = toOptions(source);
+  if (!options) return options.status();
+  return OpenNi2Source::open(*options);
+}
+
+hotrack::Expected<hotrack::SequenceInfo> SceneFlags::describe(const OpenNi2Source& source) const {
+  hotrack::SequenceInfo info;
+  info.fps = source.fps();
+  info.depth_scale_mm = source.depthScaleMm();
+  info.camera = source.intrinsics();
+  const hotrack::Status status = apply(&info);
+  if (!status.ok()) return status;
+  return info;
+}
+
 hotrack::Status SceneFlags::apply(hotrack::SequenceInfo* info) const {
   auto side = hotrack::parseHandSide(hand);
   if (!side) return side.status().withContext("--hand");

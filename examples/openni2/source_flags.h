@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <string>
 
 #include <hotrack/scene.h>
@@ -30,6 +31,8 @@ struct SourceFlags {
   void add(App& app);
   /// The options for `source`; an error names the flag.
   hotrack::Expected<OpenNi2Options> toOptions(const std::string& source) const;
+  /// Opens `source` with these options.
+  hotrack::Expected<std::unique_ptr<OpenNi2Source>> open(const std::string& source) const;
 };
 
 struct SceneFlags {
@@ -42,6 +45,9 @@ struct SceneFlags {
   void add(App& app);
   /// Fills the hand, object and colour range of `info`; an error names the flag.
   hotrack::Status apply(hotrack::SequenceInfo* info) const;
+  /// What `source` delivers (fps, depth scale, intrinsics) with this scene: the description
+  /// a recording gets and a tracker is configured from.
+  hotrack::Expected<hotrack::SequenceInfo> describe(const OpenNi2Source& source) const;
 };
 
 /// Parses "none", "box:40x60x90", "cylinder:60x120" or "sphere:80" (sizes in mm).

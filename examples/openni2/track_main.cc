@@ -93,20 +93,15 @@ int main(int argc, char** argv) {
     return fail("--display on: DISPLAY is not set (no X display); use --out DIR instead");
   const bool show = display == "on" || (display == "auto" && have_display);
 
-  auto options = source_flags.toOptions(source);
-  if (!options) return fail(options.status());
-  auto opened = hotrack_openni2::OpenNi2Source::open(*options);
+  auto opened = source_flags.open(source);
   if (!opened) return fail(opened.status());
   hotrack_openni2::OpenNi2Source& src = **opened;
   std::printf("track_openni2: %s\n", src.description().c_str());
 
   // The tracker's options are those of a recorded sequence with this camera and scene.
-  hotrack::SequenceInfo info;
-  info.fps = src.fps();
-  info.depth_scale_mm = src.depthScaleMm();
-  info.camera = src.intrinsics();
-  hotrack::Status status = scene_flags.apply(&info);
-  if (!status.ok()) return fail(status);
+  auto described = scene_flags.describe(src);
+  if (!described) return fail(described.status());
+  const hotrack::SequenceInfo& info = *described;
   if (info.has_hsv && !src.hasColor())
     return fail("--hsv-low/--hsv-high need colour, and this source gives none");
   hotrack::TrackerOptions tracker_options = hotrack::TrackerOptions::forSequence(info);
@@ -148,7 +143,7 @@ int main(int argc, char** argv) {
   std::map<std::string, int> counts;
   std::vector<double> ms;
   int errors = 0;
-  hotrack::Status read_error;
+  hotrack::Status status, read_error;
   cv::Mat colour, depth, both;
   for (std::int64_t i = 0; !g_stop && (frames == 0 || i < frames); ++i) {
     status = src.next(&frame);
