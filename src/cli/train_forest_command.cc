@@ -44,6 +44,7 @@ struct TrainForestOptions {
   double min_gain = hi::ForestTrainingOptions().min_gain;
   double unary_fraction = hi::ForestTrainingOptions().unary_fraction;
   bool balance = hi::ForestTrainingOptions().balance_classes;
+  bool image_axes = !hi::ForestTrainingOptions().forearm_frame;
   int max_depth = 0;
   int any_images = 0;
 };
@@ -68,7 +69,8 @@ std::string describeTraining(const TrainForestOptions& o, std::int64_t images) {
        << " --offsets " << o.offsets << " --thresholds " << o.thresholds << " --max-images "
        << o.max_images << " --max-offset-mm " << o.max_offset_mm << " --min-samples "
        << o.min_samples << " --min-gain " << o.min_gain << " --unary " << o.unary_fraction
-       << " --any-images " << o.any_images << (o.balance ? " --balance" : "") << " (" << images
+       << " --any-images " << o.any_images << (o.balance ? " --balance" : "")
+       << (o.image_axes ? " --image-axes" : "") << " (" << images
        << " images)";
   std::ifstream yaml(o.training_set + "/training.yaml");
   std::string line, count, seed;
@@ -120,6 +122,7 @@ int run(const TrainForestOptions& o) {
   training.min_gain = o.min_gain;
   training.unary_fraction = o.unary_fraction;
   training.balance_classes = o.balance;
+  training.forearm_frame = !o.image_axes;
   training.max_depth = o.max_depth;
   hotrack::Status valid = sample_options.validate();
   if (!valid.ok()) return fail(valid);
@@ -251,6 +254,8 @@ Command addTrainForestCommand(CLI::App& app) {
                   "Images for parts_any.htf: 0 (default) as many as the mean viewpoint forest, "
                   "-1 all");
   sub->add_flag("--balance", options->balance, "Weigh classes inversely to their frequency");
+  sub->add_flag("--image-axes", options->image_axes,
+                "Part forests in the image's axes, not the forearm's frame (the ablation)");
   return [options] { return run(*options); };
 }
 

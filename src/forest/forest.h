@@ -63,16 +63,50 @@ struct ForestProvenance {
 struct Forest {
   ForestLayer layer = ForestLayer::kHandArm;
   int viewpoint = kAnyViewpoint;
+  /// The offsets are in the forearm's frame (forest_frame.h): inference turns them by the
+  /// image's forearm direction. False: the camera's image axes.
+  bool forearm_frame = false;
   std::vector<DecisionTree> trees;
   ForestProvenance provenance;
 
   int classes() const { return classCount(layer); }
 };
 
+/// The turn from a forest's offset axes to the image's: an offset (u_x, u_y) in mm is probed
+/// along (c·u_x − s·u_y, s·u_x + c·u_y) in the image. Identity (c 1, s 0) for a forest in the
+/// image's axes; a forest in the forearm's frame gets the frame's turn (forest_frame.h).
+struct ProbeFrame {
+  float c = 1.0f;
+  float s = 0.0f;
+  bool identity() const { return c == 1.0f && s == 0.0f; }
+};
+
+/// Px per mm of offset at one pixel, the turn folded in: probe x = x + (xx·u_x + xy·u_y),
+/// probe y = y + (yx·u_x + yy·u_y). Computed once per pixel, in this order, everywhere.
+struct ProbeScales {
+  float xx, xy, yx, yy;
+};
+inline ProbeScales probeScales(float fx, float fy, float d, ProbeFrame frame) {
+  const float sx = fx / d, sy = fy / d;
+  return {sx * frame.c, -(sx * frame.s), sy * frame.s, sy * frame.c};
+}
+
 /// The one rounding both training and inference use: the probe's pixel coordinate along one
-/// axis. `scale` is focal / depth (px per mm at this pixel), computed once per pixel as float.
+/// axis, floor(pixel + (a·u + b·v) + 0.5) in float, products not fused. With the identity
+/// frame b is ±0 and this is exactly floor(pixel + a·u + 0.5), the unturned probe.
+inline int probeIndex(int pixel, float a, float u, float b, float v) {
+  return static_cast<int>(std::floor(static_cast<float>(pixel) + (a * u + b * v) + 0.5f));
+}
+/// The unturned probe (identity frame): floor(pixel + scale·offset + 0.5), what the 5-argument
+/// form gives with b = ±0.
 inline int probeIndex(int pixel, float scale, float offset_mm) {
   return static_cast<int>(std::floor(static_cast<float>(pixel) + scale * offset_mm + 0.5f));
+}
+inline int probeX(int x, const ProbeScales& k, float ux, float uy) {
+  return probeIndex(x, k.xx, ux, k.xy, uy);
+}
+inline int probeY(int y, const ProbeScales& k, float ux, float uy) {
+  return probeIndex(y, k.yx, ux, k.yy, uy);
 }
 
 /// A view of the foreground depth: width × height floats, mm, 0 = not foreground.
@@ -82,6 +116,7 @@ struct ForestDepth {
   int height = 0;
   float fx = 0;  ///< px, the camera's focal lengths
   float fy = 0;
+  ProbeFrame frame;  ///< the turn of the offsets (identity unless a forearm-frame forest reads)
 
   float read(int x, int y) const {
     if (x < 0 || y < 0 || x >= width || y >= height) return kBackgroundMm;
@@ -93,9 +128,10 @@ struct ForestDepth {
 /// The feature of split node `node` at foreground pixel (x, y) of depth d > 0.
 inline float splitFeature(const DecisionTree& tree, int node, const ForestDepth& depth, int x,
                           int y, float d) {
-  const float sx = depth.fx / d, sy = depth.fy / d;
-  const float a = depth.read(probeIndex(x, sx, tree.ux[node]), probeIndex(y, sy, tree.uy[node]));
-  const float b = depth.read(probeIndex(x, sx, tree.vx[node]), probeIndex(y, sy, tree.vy[node]));
+  const ProbeScales k = probeScales(depth.fx, depth.fy, d, depth.frame);
+  const auto i = static_cast<std::size_t>(node);
+  const float a = depth.read(probeX(x, k, tree.ux[i], tree.uy[i]), probeY(y, k, tree.ux[i], tree.uy[i]));
+  const float b = depth.read(probeX(x, k, tree.vx[i], tree.vy[i]), probeY(y, k, tree.vx[i], tree.vy[i]));
   return a - b;
 }
 

@@ -13,6 +13,7 @@
 
 #include "forest/forest.h"
 #include "forest/forest_engine.h"
+#include "forest/forest_frame.h"
 #include "forest/forest_io.h"
 #include "segmentation/option_check.h"
 
@@ -116,6 +117,10 @@ struct ForestClassifier::Impl {
   std::optional<HandViewpoint> forced;
   int last_viewpoint = -1;
   long long last_visits = 0;
+  // The forearm's frame of the last frame that showed one: a frame whose arm is out of view
+  // keeps it (the hand turns little between frames); identity before the first.
+  internal::ProbeFrame forearm;
+  bool forearm_seen = false;
 
   // Per-frame scratch, reused.
   std::vector<std::int32_t> xs, ys;          // foreground pixels
@@ -132,8 +137,10 @@ void ForestClassifier::Impl::runParts(int slot, const ForestDepth& depth,
                                       std::vector<float>* probs) {
   const int m = static_cast<int>(hand_xs.size());
   probs->resize(std::size_t(m) * internal::kPartClasses);
-  last_visits += parts[std::size_t(slot)].classify(depth, hand_xs.data(), hand_ys.data(), m,
-                                                   probs->data());
+  internal::ForestEngine& engine = parts[std::size_t(slot)];
+  ForestDepth turned = depth;
+  if (engine.forearmFrame()) turned.frame = forearm;
+  last_visits += engine.classify(turned, hand_xs.data(), hand_ys.data(), m, probs->data());
 }
 
 int ForestClassifier::Impl::choosePartForest(const PartClassifierInput& input,
@@ -237,15 +244,19 @@ Status ForestClassifier::classify(const PartClassifierInput& input, PartHistogra
   centre /= n;
 
   const ForestDepth depth{depth_mm, width, height, static_cast<float>(input.camera.fx),
-                          static_cast<float>(input.camera.fy)};
+                          static_cast<float>(input.camera.fy), {}};
   s.layer1.resize(std::size_t(n) * internal::kHandArmClasses);
   s.last_visits += s.hand_arm.classify(depth, s.xs.data(), s.ys.data(), n, s.layer1.data());
 
   s.hand_xs.clear();
   s.hand_ys.clear();
   s.hand_index.clear();
+  internal::ForearmCentroids centroids;
   for (int i = 0; i < n; ++i) {
     const float* p = &s.layer1[std::size_t(i) * internal::kHandArmClasses];
+    // Layer one's arg-max, as training's labels: the frame is the same estimate.
+    if (p[1] > p[0] && p[1] >= p[2]) centroids.addArm(s.xs[i], s.ys[i], 1.0);
+    if (p[2] > p[0] && p[2] > p[1]) centroids.addHand(s.xs[i], s.ys[i], 1.0);
     float* b = bins + (std::size_t(s.ys[i]) * width + s.xs[i]) * kNumPartLabels;
     b[std::size_t(PartLabel::kBackground)] = p[0];
     b[std::size_t(PartLabel::kArm)] = p[1];
@@ -257,6 +268,7 @@ Status ForestClassifier::classify(const PartClassifierInput& input, PartHistogra
       b[std::size_t(PartLabel::kBackground)] += p[2];  // too unlikely to split into parts
     }
   }
+  if (const auto frame = centroids.frame()) s.forearm = *frame, s.forearm_seen = true;
   const int m = static_cast<int>(s.hand_xs.size());
   if (m == 0) return Status();
 

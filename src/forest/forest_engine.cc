@@ -6,6 +6,7 @@ Status ForestEngine::build(const Forest& forest, std::shared_ptr<ForestRunner> r
   Expected<ForestEvaluator> evaluator = ForestEvaluator::create(forest);
   if (!evaluator) return evaluator.status();
   evaluator_ = std::move(evaluator).value();
+  forearm_frame_ = forest.forearm_frame;
   runner_ = std::move(runner);
   return Status();
 }

@@ -17,6 +17,8 @@ class ForestEngine {
   /// runs its calls. Error when the forest is invalid.
   Status build(const Forest& forest, std::shared_ptr<ForestRunner> runner);
   int classes() const { return evaluator_.classes(); }
+  /// The forest's offsets are in the forearm's frame (Forest::forearm_frame).
+  bool forearmFrame() const { return forearm_frame_; }
   /// probs[i · classes + c]: the forest's distribution at pixel (xs[i], ys[i]), a foreground
   /// pixel of `depth`. Returns the node visits (as classifyPixel counts them).
   long long classify(const ForestDepth& depth, const std::int32_t* xs, const std::int32_t* ys,
@@ -24,6 +26,7 @@ class ForestEngine {
 
  private:
   ForestEvaluator evaluator_;
+  bool forearm_frame_ = false;
   std::shared_ptr<ForestRunner> runner_;
 };
 

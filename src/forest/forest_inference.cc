@@ -32,9 +32,11 @@ namespace {
 // (about one path per lane per chunk).
 constexpr int kChunkJobs = 2048;
 
-// A pixel as the traversal needs it: its coordinates as floats and fx / d, fy / d.
+// A pixel as the traversal needs it: its coordinates as floats and its probe scales
+// (probeScales: fx / d and fy / d with the depth's frame folded in).
 struct PixelScales {
-  float x, y, sx, sy;
+  float x, y;
+  ProbeScales k;
 };
 
 // The reference reads the raw depth d of a foreground pixel; a pixel outside the image or
@@ -42,12 +44,13 @@ struct PixelScales {
 // does one whose scales would not be finite (d subnormal), so that no probe is NaN.
 PixelScales pixelScales(const ForestDepth& depth, int x, int y) {
   float d = depth.read(x, y);
-  float sx = depth.fx / d, sy = depth.fy / d;
-  if (!std::isfinite(sx) || !std::isfinite(sy)) {
+  ProbeScales k = probeScales(depth.fx, depth.fy, d, depth.frame);
+  if (!std::isfinite(k.xx) || !std::isfinite(k.xy) || !std::isfinite(k.yx) ||
+      !std::isfinite(k.yy)) {
     d = kBackgroundMm;
-    sx = depth.fx / d, sy = depth.fy / d;
+    k = probeScales(depth.fx, depth.fy, d, depth.frame);
   }
-  return {static_cast<float>(x), static_cast<float>(y), sx, sy};
+  return {static_cast<float>(x), static_cast<float>(y), k};
 }
 
 }  // namespace
@@ -97,6 +100,13 @@ HWY_INLINE V Unfused(V v) {
 template <class V>
 HWY_INLINE V ProbeAxis(V pixel, V scale, V offset, V half) {
   return hn::Floor(hn::Add(hn::Add(pixel, Unfused(hn::Mul(scale, offset))), half));
+}
+
+// The turned probe of probeIndex's 5-argument form: floor(pixel + (a·u + b·v) + 0.5).
+template <class V>
+HWY_INLINE V ProbeAxis(V pixel, V a, V u, V b, V v, V half) {
+  const V sum = hn::Add(Unfused(hn::Mul(a, u)), Unfused(hn::Mul(b, v)));
+  return hn::Floor(hn::Add(hn::Add(pixel, sum), half));
 }
 
 // The image's size and the constants of ReadDepth, as vectors.
@@ -181,8 +191,10 @@ struct Lanes {
   HWY_ALIGN std::int32_t job[kMax];    // index into the chunk's leaves, −1: parked
   HWY_ALIGN float x[kMax];
   HWY_ALIGN float y[kMax];
-  HWY_ALIGN float sx[kMax];  // fx / d
-  HWY_ALIGN float sy[kMax];  // fy / d
+  HWY_ALIGN float xx[kMax];  // ProbeScales: fx / d turned by the depth's frame
+  HWY_ALIGN float xy[kMax];
+  HWY_ALIGN float yx[kMax];
+  HWY_ALIGN float yy[kMax];
 };
 
 // The jobs of a chunk: (pixel i, tree t) is job t · n + i, taken in that order (tree-major, so
@@ -212,12 +224,14 @@ struct JobQueue {
       const PixelScales& p = pixels[i];
       lanes.node[l] = roots[t];
       lanes.job[l] = job;
-      lanes.x[l] = p.x, lanes.y[l] = p.y, lanes.sx[l] = p.sx, lanes.sy[l] = p.sy;
+      lanes.x[l] = p.x, lanes.y[l] = p.y;
+      lanes.xx[l] = p.k.xx, lanes.xy[l] = p.k.xy, lanes.yx[l] = p.k.yx, lanes.yy[l] = p.k.yy;
       return true;
     }
     lanes.node[l] = park_node;
     lanes.job[l] = -1;
-    lanes.x[l] = lanes.y[l] = lanes.sx[l] = lanes.sy[l] = 0.0f;
+    lanes.x[l] = lanes.y[l] = 0.0f;
+    lanes.xx[l] = lanes.xy[l] = lanes.yx[l] = lanes.yy[l] = 0.0f;
     return false;
   }
 };
@@ -227,6 +241,10 @@ struct JobQueue {
 // visits one node (the leaf included). kGroups independent vectors of lanes step together, so
 // that one group's gathers overlap the other's arithmetic (a step of one group is a chain of
 // dependent gathers and arithmetic).
+// kTurned: the depth's frame is not the identity, and each probe takes both offset components
+// (ProbeAxis's 5-argument form); otherwise xy and yx are ±0 and the 3-argument form gives the
+// same probe with half the arithmetic.
+template <bool kTurned>
 std::int64_t Traverse(const std::int64_t* nodes, const std::int32_t* roots, int trees,
                       std::int32_t park_node, const ForestDepth& depth, const std::int32_t* xs,
                       const std::int32_t* ys, int n, std::int32_t* leaves) {
@@ -266,12 +284,13 @@ std::int64_t Traverse(const std::int64_t* nodes, const std::int32_t* roots, int 
 
   while (parked < all) {
     VI node[kGroups];
-    VF x[kGroups], y[kGroups], sx[kGroups], sy[kGroups];
+    VF x[kGroups], y[kGroups], xx[kGroups], xy[kGroups], yx[kGroups], yy[kGroups];
     for (int g = 0; g < kGroups; ++g) {
       const std::size_t at = g * lanes_n;
       node[g] = hn::Load(di, lanes.node + at);
       x[g] = hn::Load(df, lanes.x + at), y[g] = hn::Load(df, lanes.y + at);
-      sx[g] = hn::Load(df, lanes.sx + at), sy[g] = hn::Load(df, lanes.sy + at);
+      xx[g] = hn::Load(df, lanes.xx + at), yy[g] = hn::Load(df, lanes.yy + at);
+      if constexpr (kTurned) xy[g] = hn::Load(df, lanes.xy + at), yx[g] = hn::Load(df, lanes.yx + at);
     }
     // Steps until `wanted` lanes that are not parked stand on a leaf. A lane that reaches its
     // leaf visits it (classifyPixel counts it: its fields are 0, its probes read the pixel,
@@ -287,10 +306,18 @@ std::int64_t Traverse(const std::int64_t* nodes, const std::int32_t* roots, int 
       std::size_t at_leaf = 0;
       for (int g = 0; g < kGroups; ++g) {
         const NodeFields<DI> f = GatherNode(di, nodes, node[g]);
-        const VF a = ReadDepth(df, c, ProbeAxis(x[g], sx[g], f.ux, half),
-                               ProbeAxis(y[g], sy[g], f.uy, half));
-        const VF b = ReadDepth(df, c, ProbeAxis(x[g], sx[g], f.vx, half),
-                               ProbeAxis(y[g], sy[g], f.vy, half));
+        VF a, b;
+        if constexpr (kTurned) {
+          a = ReadDepth(df, c, ProbeAxis(x[g], xx[g], f.ux, xy[g], f.uy, half),
+                        ProbeAxis(y[g], yx[g], f.ux, yy[g], f.uy, half));
+          b = ReadDepth(df, c, ProbeAxis(x[g], xx[g], f.vx, xy[g], f.vy, half),
+                        ProbeAxis(y[g], yx[g], f.vx, yy[g], f.vy, half));
+        } else {
+          a = ReadDepth(df, c, ProbeAxis(x[g], xx[g], f.ux, half),
+                        ProbeAxis(y[g], yy[g], f.uy, half));
+          b = ReadDepth(df, c, ProbeAxis(x[g], xx[g], f.vx, half),
+                        ProbeAxis(y[g], yy[g], f.vy, half));
+        }
         const auto right = hn::RebindMask(di, hn::Ge(hn::Sub(a, b), f.threshold));
         child[g] = f.child;
         leaf[g] = hn::Lt(f.child, zero_i);
@@ -326,7 +353,9 @@ std::int64_t ChunkLeavesImpl(const std::int64_t* nodes, const std::int32_t* root
                              std::int32_t park_node, const ForestDepth& depth,
                              const std::int32_t* xs, const std::int32_t* ys, int n,
                              std::int32_t* leaves) {
-  return Traverse(nodes, roots, trees, park_node, depth, xs, ys, n, leaves);
+  if (depth.frame.identity())
+    return Traverse<false>(nodes, roots, trees, park_node, depth, xs, ys, n, leaves);
+  return Traverse<true>(nodes, roots, trees, park_node, depth, xs, ys, n, leaves);
 }
 
 // See gatherFloor in the header: per N recorded visits, the node gathers and the 2 depth
@@ -454,14 +483,14 @@ std::int64_t ForestEvaluator::chunkLeaves(const ForestDepth& depth, const std::i
 std::int32_t ForestEvaluator::scalarLeaf(const ForestDepth& depth, int tree, int x, int y,
                                          std::int64_t* visits) const {
   const PixelScales p = pixelScales(depth, x, y);
-  const float sx = p.sx, sy = p.sy;
+  const ProbeScales& k = p.k;
   std::int32_t at = roots_[std::size_t(tree)];
   for (;;) {
     const Node n = node(at);
     ++*visits;
     if (n.child < 0) return -1 - n.child;
-    const float a = depth.read(probeIndex(x, sx, n.ux), probeIndex(y, sy, n.uy));
-    const float b = depth.read(probeIndex(x, sx, n.vx), probeIndex(y, sy, n.vy));
+    const float a = depth.read(probeX(x, k, n.ux, n.uy), probeY(y, k, n.ux, n.uy));
+    const float b = depth.read(probeX(x, k, n.vx, n.vy), probeY(y, k, n.vx, n.vy));
     at = n.child + (a - b >= n.threshold ? 1 : 0);
   }
 }

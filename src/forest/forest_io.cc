@@ -31,9 +31,11 @@ namespace hotrack::internal {
 namespace {
 
 // Header: magic 8, version 4, marker 4, size 8, layer 4, viewpoint 4, classes 4, trees 4,
-// seed 8, images 8, samples 8, string length 4.
+// seed 8, images 8, samples 8, frame 4 (version 2 on), string length 4.
 constexpr std::size_t kPrefixBytes = 24;  // through the size field: what every check needs first
-constexpr std::size_t kHeaderBytes = 68;  // before the training-set string
+constexpr std::size_t kHeaderBytes = 72;  // before the training-set string (version 2)
+// Version 1's header, without the frame field (read, never written).
+constexpr std::size_t kHeaderBytesV1 = 68;
 constexpr std::size_t kTrailerBytes = 4;
 constexpr std::size_t kSizeOffset = 16;
 constexpr std::uint64_t kTreeHeadBytes = 8;
@@ -159,17 +161,34 @@ Status invalid(const std::string& what, const std::string& problem) {
   return parseError(what + ": invalid forest file: " + problem);
 }
 
+std::size_t headerBytes(std::uint32_t version) {
+  return version >= 2 ? kHeaderBytes : kHeaderBytesV1;
+}
+
+// "versions 1 and 2" (or "version 2", "versions 1 … 3"): what this build reads.
+std::string readableVersions() {
+  const std::string oldest = std::to_string(kForestOldestReadableVersion);
+  const std::string newest = std::to_string(kForestFormatVersion);
+  if (kForestOldestReadableVersion == kForestFormatVersion) return "version " + newest;
+  if (kForestOldestReadableVersion + 1 == kForestFormatVersion)
+    return "versions " + oldest + " and " + newest;
+  return "versions " + oldest + " … " + newest;
+}
+
 // Everything after the checksum check: the header fields and the trees, with each count
-// checked against its cap and the bytes left before it is used to allocate.
-Expected<Forest> parseContent(const std::uint8_t* data, std::size_t end, const std::string& what) {
+// checked against its cap and the bytes left before it is used to allocate. `version` is one
+// the loader reads (1 has no frame field).
+Expected<Forest> parseContent(const std::uint8_t* data, std::size_t end, std::uint32_t version,
+                              const std::string& what) {
   ByteReader in(data, kPrefixBytes, end);
-  std::uint32_t layer = 0, viewpoint = 0, classes = 0, trees = 0, length = 0;
+  std::uint32_t layer = 0, viewpoint = 0, classes = 0, trees = 0, frame = 0, length = 0;
   std::uint64_t seed = 0, images = 0, samples = 0;
   if (!in.u32(&layer) || !in.u32(&viewpoint) || !in.u32(&classes) || !in.u32(&trees) ||
-      !in.u64(&seed) || !in.u64(&images) || !in.u64(&samples) || !in.u32(&length)) {
+      !in.u64(&seed) || !in.u64(&images) || !in.u64(&samples) ||
+      (version >= 2 && !in.u32(&frame)) || !in.u32(&length)) {
     return invalid(what, "the header ends early (the file declares " + std::to_string(end + 4) +
                              " bytes, the header alone takes " +
-                             std::to_string(kHeaderBytes + kTrailerBytes) + ")");
+                             std::to_string(headerBytes(version) + kTrailerBytes) + ")");
   }
   if (layer > 1) return invalid(what, "unknown layer " + std::to_string(layer) + " (0 or 1)");
   Forest forest;
@@ -188,6 +207,8 @@ Expected<Forest> parseContent(const std::uint8_t* data, std::size_t end, const s
   forest.provenance.samples = static_cast<std::int64_t>(samples);
   if (forest.provenance.images < 0 || forest.provenance.samples < 0)
     return invalid(what, "negative provenance image or sample count");
+  if (frame > 1) return invalid(what, "unknown frame " + std::to_string(frame) + " (0 or 1)");
+  forest.forearm_frame = frame == 1;
   if (length > kForestMaxStringBytes)
     return invalid(what, "training-set string of " + std::to_string(length) + " bytes (at most " +
                              std::to_string(kForestMaxStringBytes) + ")");
@@ -296,6 +317,7 @@ std::vector<std::uint8_t> serialiseForest(const Forest& forest) {
   w.u64(forest.provenance.seed);
   w.u64(static_cast<std::uint64_t>(forest.provenance.images));
   w.u64(static_cast<std::uint64_t>(forest.provenance.samples));
+  w.u32(forest.forearm_frame ? 1u : 0u);
   w.u32(std::uint32_t(forest.provenance.training_set.size()));
   w.bytes(forest.provenance.training_set.data(), forest.provenance.training_set.size());
   for (const DecisionTree& t : forest.trees) {
@@ -324,8 +346,8 @@ Expected<Forest> parseForest(const std::uint8_t* data, std::size_t size, const s
                       "\"HTRKFRST\")");
   if (size < kPrefixBytes)
     return parseError(what + ": truncated: " + std::to_string(size) +
-                      " bytes present, a forest file's header alone takes " +
-                      std::to_string(kHeaderBytes) + " bytes");
+                      " bytes present, a forest file's header alone takes at least " +
+                      std::to_string(kHeaderBytesV1) + " bytes");
   const std::uint32_t marker = readU32(data + 12);
   if (marker == 0x04030201u)
     return Status(StatusCode::kUnsupported,
@@ -335,16 +357,15 @@ Expected<Forest> parseForest(const std::uint8_t* data, std::size_t size, const s
     return parseError(what + ": corrupt header: byte-order marker " + hex32(marker) +
                       ", expected " + hex32(kForestByteOrderMarker));
   const std::uint32_t version = readU32(data + 8);
-  if (version != kForestFormatVersion)
+  if (version < kForestOldestReadableVersion || version > kForestFormatVersion)
     return Status(StatusCode::kUnsupported, what + ": wrong version: forest file format version " +
-                                                std::to_string(version) +
-                                                "; this build reads version " +
-                                                std::to_string(kForestFormatVersion) + " only");
+                                                std::to_string(version) + "; this build reads " +
+                                                readableVersions());
   const std::uint64_t declared = readU64(data + kSizeOffset);
-  if (declared < kHeaderBytes + kTrailerBytes)
+  const std::size_t minimum = headerBytes(version) + kTrailerBytes;
+  if (declared < minimum)
     return parseError(what + ": corrupt header: it declares a file of " + std::to_string(declared) +
-                      " bytes, less than the " + std::to_string(kHeaderBytes + kTrailerBytes) +
-                      "-byte minimum");
+                      " bytes, less than the " + std::to_string(minimum) + "-byte minimum");
   if (size < declared)
     return parseError(what + ": truncated: " + std::to_string(size) + " bytes present, " +
                       std::to_string(declared) + " expected");
@@ -358,7 +379,7 @@ Expected<Forest> parseForest(const std::uint8_t* data, std::size_t size, const s
   if (stored != computed)
     return parseError(what + ": checksum mismatch: the file is corrupt (CRC-32 stored " +
                       hex32(stored) + ", computed " + hex32(computed) + ")");
-  return parseContent(data, body, what);
+  return parseContent(data, body, version, what);
 }
 
 Status saveForest(const Forest& forest, const std::string& path) {

@@ -51,11 +51,13 @@ Expected<Forest> trainForest(const TrainingSamples& samples, ForestLayer layer, 
     return invalidArgument("samples: the focal lengths and depth scale must be > 0");
   const int classes = classCount(layer);
 
-  // The images this forest learns from: of its viewpoint, with samples of its layer.
+  // The images this forest learns from: of its viewpoint, with samples of its layer (and, for
+  // a forearm-frame forest, a forearm frame).
   std::vector<std::uint32_t> eligible;
   for (std::size_t i = 0; i < samples.images.size(); ++i) {
     const SampleImage& image = samples.images[i];
     if (viewpoint != kAnyViewpoint && image.viewpoint != viewpoint) continue;
+    if (options.forearmFrameFor(layer) && !image.has_forearm) continue;
     const std::vector<SamplePixel>& pixels = image.pixels(layer);
     if (pixels.empty()) continue;
     for (const SamplePixel& p : pixels) {
@@ -97,6 +99,7 @@ Expected<Forest> trainForest(const TrainingSamples& samples, ForestLayer layer, 
   Forest forest;
   forest.layer = layer;
   forest.viewpoint = viewpoint;
+  forest.forearm_frame = options.forearmFrameFor(layer);
   forest.provenance.seed = options.seed;
   forest.provenance.images = static_cast<std::int64_t>(eligible.size());
   const int max_depth = options.depthFor(layer);

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "forest/forest.h"
+#include "forest/forest_frame.h"
 #include "hotrack/export.h"
 #include "hotrack/segmentation.h"
 #include "hotrack/status.h"
@@ -50,6 +51,10 @@ struct SampleImage {
   int viewpoint = 0;                  ///< HandViewpoint: 0 front, 1 back, 2 thumb, 3 little
   int x0 = 0, y0 = 0;                 ///< the crop's top-left corner in the full image, px
   int width = 0, height = 0;          ///< the crop's size, px (0 × 0: no foreground)
+  /// The forearm's frame from the true labels (forest_frame.h); has_forearm false when the
+  /// arm or the hand shows too little (such images do not train forearm-frame forests).
+  ProbeFrame forearm;
+  bool has_forearm = false;
   std::vector<std::uint16_t> raw;     ///< crop depth, sensor units; 0 = not foreground
   std::vector<SamplePixel> hand_arm;  ///< layer one: classes 0 background, 1 arm, 2 hand
   std::vector<SamplePixel> parts;     ///< layer two: 0 not hand, 1…6 palm…little
@@ -164,6 +169,10 @@ struct HOTRACK_EXPORT ForestTrainingOptions {
   /// gets as many images as one viewpoint's forest, so that it differs from those only in the
   /// viewpoint mix.
   int max_images = 0;
+  /// Part forests take their offsets in the forearm's frame (forest_frame.h), so that they
+  /// need not learn every roll of the hand in the image; default on. The hand–arm forest is
+  /// always in the image's axes (its output gives the frame).
+  bool forearm_frame = true;
   /// Worker threads; 1 to 64, default 2. The forest does not depend on it.
   int threads = 2;
   /// Seed of the image split and of every node's draws; any value, default 1.
@@ -172,6 +181,10 @@ struct HOTRACK_EXPORT ForestTrainingOptions {
   Status validate() const;
   /// max_depth, or the layer's default when it is 0.
   int depthFor(ForestLayer layer) const;
+  /// Whether the forest of `layer` is trained in the forearm's frame.
+  bool forearmFrameFor(ForestLayer layer) const {
+    return forearm_frame && layer == ForestLayer::kParts;
+  }
 };
 
 /// Trains the forest of `layer` on the images of `viewpoint` (kAnyViewpoint: all images; the

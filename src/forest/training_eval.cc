@@ -35,21 +35,25 @@ SampleAccuracy evaluateOnSamples(const Forest& forest, const TrainingSamples& sa
     if (images == nullptr && forest.viewpoint != kAnyViewpoint &&
         image.viewpoint != forest.viewpoint)
       return;
+    // A forearm-frame forest reads its image's true frame; images without one are not scored
+    // (they trained nothing either).
+    if (forest.forearm_frame && !image.has_forearm) return;
+    const ProbeFrame frame = forest.forearm_frame ? image.forearm : ProbeFrame();
     std::vector<std::int64_t>& mine = confusion[std::size_t(worker)];
     float probs[kPartClasses];
     for (const SamplePixel& p : image.pixels(forest.layer)) {
       // classifyPixel's traversal, reading the crop (which reads like the full image).
       const float d = samples.read(image, p.x, p.y);
-      const float sx = samples.fx / d, sy = samples.fy / d;
+      const ProbeScales ks = probeScales(samples.fx, samples.fy, d, frame);
       std::fill(probs, probs + classes, 0.0f);
       for (const DecisionTree& tree : forest.trees) {
         int node = 0;
         while (tree.child[std::size_t(node)] >= 0) {
           const auto k = std::size_t(node);
-          const float a =
-              samples.read(image, probeIndex(p.x, sx, tree.ux[k]), probeIndex(p.y, sy, tree.uy[k]));
-          const float b =
-              samples.read(image, probeIndex(p.x, sx, tree.vx[k]), probeIndex(p.y, sy, tree.vy[k]));
+          const float a = samples.read(image, probeX(p.x, ks, tree.ux[k], tree.uy[k]),
+                                       probeY(p.y, ks, tree.ux[k], tree.uy[k]));
+          const float b = samples.read(image, probeX(p.x, ks, tree.vx[k], tree.vy[k]),
+                                       probeY(p.y, ks, tree.vx[k], tree.vy[k]));
           node = tree.child[k] + (a - b >= tree.threshold[k] ? 1 : 0);
         }
         const float* leaf =

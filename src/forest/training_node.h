@@ -14,11 +14,11 @@
 
 namespace hotrack::internal {
 
-// One training pixel of a tree: 16 bytes.
+// One training pixel of a tree: 24 bytes.
 struct Sample {
   std::uint32_t image_cls;  // the tree's image index | class << 24
   std::int16_t x, y;        // full-image pixel
-  float sx, sy;             // focal / depth, px per mm (as splitFeature computes them)
+  ProbeScales k;            // px per mm, the image's frame folded in (as splitFeature has them)
 
   std::uint32_t image() const { return image_cls & kImageMask; }
   int cls() const { return static_cast<int>(image_cls >> kImageBits); }
@@ -73,8 +73,9 @@ struct Crop {
 // A tree's samples (ordered by image, then as drawn) and what their features read.
 class TreeSamples {
  public:
+  // forearm_frame: each sample's probes turn by its image's forearm frame (else image axes).
   TreeSamples(const TrainingSamples& set, ForestLayer layer,
-              const std::vector<std::uint32_t>& images);
+              const std::vector<std::uint32_t>& images, bool forearm_frame);
 
   std::vector<Sample>& samples() { return samples_; }
   const std::vector<Sample>& samples() const { return samples_; }
@@ -82,8 +83,8 @@ class TreeSamples {
   // splitFeature's value at the sample (the crop reads like the full image).
   float feature(const Sample& s, const Offsets& o) const {
     const Crop& crop = crops_[s.image()];
-    const float a = read(crop, probeIndex(s.x, s.sx, o.ux), probeIndex(s.y, s.sy, o.uy));
-    const float b = read(crop, probeIndex(s.x, s.sx, o.vx), probeIndex(s.y, s.sy, o.vy));
+    const float a = read(crop, probeX(s.x, s.k, o.ux, o.uy), probeY(s.y, s.k, o.ux, o.uy));
+    const float b = read(crop, probeX(s.x, s.k, o.vx, o.vy), probeY(s.y, s.k, o.vx, o.vy));
     return a - b;
   }
 

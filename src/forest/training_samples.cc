@@ -123,6 +123,7 @@ SampleImage sampleImage(const std::uint16_t* depth, const std::uint8_t* labels, 
   std::vector<std::int32_t> all, hand, non_hand;  // positions, full image
   std::vector<std::uint8_t> layer_one(std::size_t(width) * height, 0);
   std::vector<std::uint8_t> layer_two(std::size_t(width) * height, 0);
+  ForearmCentroids centroids;
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
       const std::size_t p = std::size_t(y) * width + x;
@@ -134,6 +135,8 @@ SampleImage sampleImage(const std::uint16_t* depth, const std::uint8_t* labels, 
       const auto pos = static_cast<std::int32_t>(p);
       all.push_back(pos);
       layer_one[p] = handArmClass(labels[p]);
+      if (layer_one[p] == 1) centroids.addArm(x, y, 1.0);
+      if (layer_one[p] == 2) centroids.addHand(x, y, 1.0);
       if (layer_one[p] == 2) {
         hand.push_back(pos);
         layer_two[p] = static_cast<std::uint8_t>(labels[p] - 1);  // palm 2 → 1 … little 7 → 6
@@ -143,6 +146,7 @@ SampleImage sampleImage(const std::uint16_t* depth, const std::uint8_t* labels, 
     }
   }
   if (x_max < 0) return out;
+  if (const auto frame = centroids.frame()) out.forearm = *frame, out.has_forearm = true;
 
   out.x0 = x_min;
   out.y0 = y_min;

@@ -54,7 +54,7 @@ constexpr int kCandidatesPerTask = 4;
 }  // namespace
 
 TreeSamples::TreeSamples(const TrainingSamples& set, ForestLayer layer,
-                         const std::vector<std::uint32_t>& images)
+                         const std::vector<std::uint32_t>& images, bool forearm_frame)
     : scale_(set.depth_scale_mm), arena_(cropValues(set, images)) {
   std::size_t offset = 0, count = 0;
   for (std::uint32_t i : images) count += set.images[i].pixels(layer).size();
@@ -77,8 +77,7 @@ TreeSamples::TreeSamples(const TrainingSamples& set, ForestLayer layer,
       s.image_cls = local | (std::uint32_t(p.cls) << kImageBits);
       s.x = p.x;
       s.y = p.y;
-      s.sx = set.fx / d;
-      s.sy = set.fy / d;
+      s.k = probeScales(set.fx, set.fy, d, forearm_frame ? image.forearm : ProbeFrame());
       samples_.push_back(s);
     }
   }
@@ -95,7 +94,7 @@ class TreeTrainer {
         classes_(classCount(layer)),
         max_depth_(max_depth),
         weights_(weights),
-        data_(set, layer, images),
+        data_(set, layer, images, options.forearmFrameFor(layer)),
         samples_(data_.samples()) {
     search_.options = &options;
     search_.classes = classes_;

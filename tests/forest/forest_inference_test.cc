@@ -241,6 +241,46 @@ TEST(ForestInference, SameLeavesAsTheReferenceOnRenderedDepth) {
   });
 }
 
+// A forearm-frame forest reads its offsets turned by the frame (forest_frame.h): the turned
+// traversal agrees with the reference at any turn, including ones near the identity.
+TEST(ForestInference, SameLeavesAsTheReferenceInATurnedFrame) {
+  const Forest parts = grownForest(ForestLayer::kParts, 16, 4);
+  const ForestEvaluator e = compile(parts);
+  forEachTarget([&](const std::string& name) {
+    for (const double degrees : {90.0, -33.0, 181.5, 1e-5}) {
+      ForestDepth depth = images().depth[4];
+      depth.frame.c = static_cast<float>(std::cos(degrees * M_PI / 180.0));
+      depth.frame.s = static_cast<float>(std::sin(degrees * M_PI / 180.0));
+      ASSERT_FALSE(depth.frame.identity());
+      const Pixels pixels = foregroundPixels(depth);
+      expectSameAsReference(parts, e, depth, pixels,
+                            name + " turned " + std::to_string(degrees) + "°");
+    }
+  });
+}
+
+// A quarter turn of the frame reads what the unturned frame reads at the offsets turned by
+// hand: (u_x, u_y) probed along (−u_y, u_x).
+TEST(ForestInference, AQuarterTurnIsTheOffsetsTurned) {
+  Forest parts = grownForest(ForestLayer::kParts, 12, 6);
+  Forest turned = parts;
+  for (DecisionTree& tree : turned.trees) {
+    for (std::size_t k = 0; k < tree.ux.size(); ++k) {
+      const float ux = tree.ux[k], uy = tree.uy[k], vx = tree.vx[k], vy = tree.vy[k];
+      tree.ux[k] = -uy, tree.uy[k] = ux, tree.vx[k] = -vy, tree.vy[k] = vx;
+    }
+  }
+  ForestDepth plain = images().depth[5];
+  ForestDepth quarter = plain;
+  quarter.frame.c = 0.0f, quarter.frame.s = 1.0f;
+  const Pixels pixels = foregroundPixels(plain);
+  const int n = pixels.count();
+  std::vector<float> a(std::size_t(n) * kPartClasses), b(a.size());
+  compile(turned).classify(plain, pixels.xs.data(), pixels.ys.data(), n, a.data());
+  compile(parts).classify(quarter, pixels.xs.data(), pixels.ys.data(), n, b.data());
+  EXPECT_EQ(a, b);
+}
+
 // Probes far outside the image, thresholds at the background's values, and every pixel of the
 // border made foreground (with holes of depth 0 inside the image).
 TEST(ForestInference, SameLeavesWithFarProbesAndOnTheBorder) {

@@ -1,7 +1,7 @@
 // Tests of the forest file (forest/forest_io.h): bit-exact round trips, the documented byte
-// layout (pinned by the committed fuzz seed corpus), every rejection with its message, and
-// ~20000 seeded corruptions that must each give an error or a valid forest, never a crash or
-// a large allocation.
+// layout (pinned by the committed fuzz seed corpus), version-1 files still loading, every
+// rejection with its message, and ~20000 seeded corruptions that must each give an error or a
+// valid forest, never a crash or a large allocation.
 #include "forest/forest_io.h"
 
 #include <gtest/gtest.h>
@@ -157,6 +157,7 @@ bool sameBits(const std::vector<T>& a, const std::vector<T>& b) {
 void expectIdentical(const Forest& a, const Forest& b) {
   EXPECT_EQ(a.layer, b.layer);
   EXPECT_EQ(a.viewpoint, b.viewpoint);
+  EXPECT_EQ(a.forearm_frame, b.forearm_frame);
   EXPECT_EQ(a.provenance.seed, b.provenance.seed);
   EXPECT_EQ(a.provenance.images, b.provenance.images);
   EXPECT_EQ(a.provenance.samples, b.provenance.samples);
@@ -175,7 +176,9 @@ void expectIdentical(const Forest& a, const Forest& b) {
 
 constexpr std::size_t kVersionAt = 8, kMarkerAt = 12, kSizeAt = 16, kLayerAt = 24,
                       kViewpointAt = 28, kClassesAt = 32, kTreesAt = 36, kImagesAt = 48,
-                      kStringLengthAt = 64, kStringAt = 68;
+                      kFrameAt = 64, kStringLengthAt = 68, kStringAt = 72;
+// Version 1 has no frame field: the string's length and bytes come 4 bytes earlier.
+constexpr std::size_t kV1StringLengthAt = 64, kV1StringAt = 68;
 
 std::uint32_t getU32(const Bytes& b, std::size_t at) {
   return std::uint32_t(b[at]) | std::uint32_t(b[at + 1]) << 8 | std::uint32_t(b[at + 2]) << 16 |
@@ -194,10 +197,26 @@ void reseal(Bytes* b) {
   if (b->size() >= 4) setU32(b, b->size() - 4, crc32(b->data(), b->size() - 4));
 }
 
+bool isVersion1(const Bytes& b) { return b.size() >= kVersionAt + 4 && getU32(b, kVersionAt) == 1; }
+std::size_t stringLengthAt(const Bytes& b) {
+  return isVersion1(b) ? kV1StringLengthAt : kStringLengthAt;
+}
+std::size_t stringAt(const Bytes& b) { return isVersion1(b) ? kV1StringAt : kStringAt; }
+
+/// What a version-1 writer made of the forest in version-2 file `v2` (whose frame must be 0):
+/// the frame field removed, version 1, and its own size and CRC.
+Bytes toVersion1(const Bytes& v2) {
+  Bytes b = v2;
+  b.erase(b.begin() + std::ptrdiff_t(kFrameAt), b.begin() + std::ptrdiff_t(kFrameAt + 4));
+  setU32(&b, kVersionAt, 1);
+  reseal(&b);
+  return b;
+}
+
 /// The offset of each tree's node count (the format walked from the header, as the doc says).
 std::vector<std::size_t> treeOffsets(const Bytes& b) {
   std::vector<std::size_t> at;
-  std::size_t pos = kStringAt + getU32(b, kStringLengthAt);
+  std::size_t pos = stringAt(b) + getU32(b, stringLengthAt(b));
   const std::size_t classes = getU32(b, kClassesAt);
   for (std::uint32_t t = 0; t < getU32(b, kTreesAt); ++t) {
     at.push_back(pos);
@@ -234,9 +253,16 @@ TEST(ForestFile, Crc32MatchesTheStandardCheckValue) {
   EXPECT_EQ(crc32(p + 4, 5, crc32(p, 4)), 0xCBF43926u);
 }
 
+/// `f` with its offsets in the forearm's frame.
+Forest inForearmFrame(Forest f) {
+  f.forearm_frame = true;
+  return f;
+}
+
 TEST(ForestFile, RoundTripIsBitExact) {
   TempDir dir("forest_io_round_trip");
-  std::vector<Forest> forests = {handMadeForest(), tinyForest(), randomForest(11, 3, 801)};
+  std::vector<Forest> forests = {handMadeForest(), tinyForest(), randomForest(11, 3, 801),
+                                 inForearmFrame(handMadeForest())};
   for (std::size_t i = 0; i < forests.size(); ++i) {
     ASSERT_EQ(checkForest(forests[i]), "") << i;
     const std::string path = dir.file("forest" + std::to_string(i) + ".htf");
@@ -251,12 +277,27 @@ TEST(ForestFile, RoundTripIsBitExact) {
   EXPECT_GT(forests[2].trees[0].nodeCount(), 100);  // the random forest is not trivial
 }
 
+TEST(ForestFile, RoundTripPreservesTheFrame) {
+  for (const bool forearm : {false, true}) {
+    SCOPED_TRACE(forearm ? "forearm frame" : "image axes");
+    Forest f = tinyForest();
+    f.forearm_frame = forearm;
+    const Bytes b = serialiseForest(f);
+    EXPECT_EQ(getU32(b, kFrameAt), forearm ? 1u : 0u);
+    const hotrack::Expected<Forest> r = parse(b);
+    ASSERT_TRUE(r.ok()) << r.status().toString();
+    EXPECT_EQ(r->forearm_frame, forearm);
+    expectIdentical(f, *r);
+    EXPECT_EQ(serialiseForest(*r), b);
+  }
+}
+
 TEST(ForestFile, HeaderFollowsTheDocumentedLayout) {
   const Forest f = handMadeForest();
   const Bytes b = serialiseForest(f);
   EXPECT_EQ(std::string(b.begin(), b.begin() + 8), "HTRKFRST");
   EXPECT_EQ(Bytes(b.begin() + 8, b.begin() + 24),
-            Bytes({1, 0, 0, 0, 4, 3, 2, 1, std::uint8_t(b.size()), std::uint8_t(b.size() >> 8), 0,
+            Bytes({2, 0, 0, 0, 4, 3, 2, 1, std::uint8_t(b.size()), std::uint8_t(b.size() >> 8), 0,
                    0, 0, 0, 0, 0}));
   EXPECT_EQ(getU32(b, kLayerAt), 1u);
   EXPECT_EQ(getU32(b, kViewpointAt), 2u);
@@ -265,7 +306,9 @@ TEST(ForestFile, HeaderFollowsTheDocumentedLayout) {
   EXPECT_EQ(getU32(b, 40), 0x89abcdefu);  // seed, low word first
   EXPECT_EQ(getU32(b, 44), 0x01234567u);
   EXPECT_EQ(getU32(b, kImagesAt), 3000u);
+  EXPECT_EQ(getU32(b, kFrameAt), 0u);  // image axes
   EXPECT_EQ(getU32(b, kStringLengthAt), f.provenance.training_set.size());
+  EXPECT_EQ(std::string(b.begin() + kStringAt, b.begin() + 76), "synt");
   const std::vector<std::size_t> trees = treeOffsets(b);
   ASSERT_EQ(trees.size(), 2u);
   EXPECT_EQ(trees[0], kStringAt + f.provenance.training_set.size());
@@ -282,9 +325,10 @@ TEST(ForestFile, HeaderFollowsTheDocumentedLayout) {
 /// HOTRACK_WRITE_FOREST_CORPUS=1 and run this test once).
 TEST(ForestFile, CommittedCorpusIsTheCurrentFormat) {
   const std::string dir = std::string(HOTRACK_TEST_SOURCE_DIR) + "/tests/forest/fuzz/corpus";
-  const std::map<std::string, Forest> golden = {{"hand_made_parts.htf", handMadeForest()},
-                                                {"tiny_hand_arm.htf", tinyForest()},
-                                                {"random_parts.htf", randomForest(2, 2, 41)}};
+  const std::map<std::string, Forest> golden = {
+      {"hand_made_parts.htf", handMadeForest()},
+      {"tiny_hand_arm.htf", tinyForest()},
+      {"random_parts.htf", inForearmFrame(randomForest(2, 2, 41))}};
   const char* write = std::getenv("HOTRACK_WRITE_FOREST_CORPUS");
   for (const auto& [name, forest] : golden) {
     const std::string path = dir + "/" + name;
@@ -310,13 +354,77 @@ TEST(ForestFile, RejectsWhatIsNotAForestFile) {
   expectRejected({'H', 'T', 'R'}, StatusCode::kParseError, {"truncated: 3 bytes present"});
 }
 
+// ---- version 1 ---------------------------------------------------------------------------
+
+TEST(ForestFile, ReadsAVersion1File) {
+  for (const Forest& f : {handMadeForest(), tinyForest(), randomForest(11, 3, 801)}) {
+    const Bytes v2 = serialiseForest(f);
+    const Bytes v1 = toVersion1(v2);
+    ASSERT_EQ(v1.size(), v2.size() - 4);
+    EXPECT_EQ(getU32(v1, kVersionAt), 1u);
+    EXPECT_EQ(getU32(v1, kV1StringLengthAt), f.provenance.training_set.size());
+    const hotrack::Expected<Forest> r = parse(v1);
+    ASSERT_TRUE(r.ok()) << r.status().toString();
+    EXPECT_FALSE(r->forearm_frame);
+    expectIdentical(f, *r);
+    // It is written back as version 2, never as version 1.
+    EXPECT_EQ(serialiseForest(*r), v2);
+  }
+}
+
+TEST(ForestFile, LoadsAVersion1FileAndSavesItAsVersion2) {
+  TempDir dir("forest_io_version1");
+  const std::string path = dir.file("old.htf");
+  const Bytes v2 = serialiseForest(handMadeForest());
+  const Bytes v1 = toVersion1(v2);
+  {
+    std::ofstream out(path, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(v1.data()), std::streamsize(v1.size()));
+  }
+  hotrack::Expected<Forest> loaded = loadForest(path);
+  ASSERT_TRUE(loaded.ok()) << loaded.status().toString();
+  expectIdentical(handMadeForest(), *loaded);
+  ASSERT_TRUE(saveForest(*loaded, path).ok());
+  EXPECT_EQ(readBytes(path), v2);
+}
+
+TEST(ForestFile, RejectsABrokenVersion1FileSayingWhat) {
+  const Bytes v1 = toVersion1(serialiseForest(handMadeForest()));
+  const std::vector<std::size_t> trees = treeOffsets(v1);
+  ASSERT_EQ(trees.size(), 2u);
+  EXPECT_EQ(trees[0], kV1StringAt + handMadeForest().provenance.training_set.size());
+  Bytes b = v1;
+  setU32(&b, kV1StringLengthAt, 4097);
+  reseal(&b);
+  expectRejected(b, StatusCode::kParseError, {"invalid forest file", "4097 bytes (at most 4096)"});
+  b = v1;
+  setU32(&b, trees[0] + 4, 4);
+  reseal(&b);
+  expectRejected(b, StatusCode::kParseError, {"tree 0: 4 leaves (1 … its 3 nodes)"});
+  b = v1;
+  b[100] ^= 0x10;
+  expectRejected(b, StatusCode::kParseError, {"checksum mismatch"});
+  expectRejected(Bytes(v1.begin(), v1.end() - 1), StatusCode::kParseError,
+                 {"truncated: " + std::to_string(v1.size() - 1) + " bytes present"});
+  // A version-2 file relabelled as version 1 is read in version 1's layout, and fails.
+  b = serialiseForest(handMadeForest());
+  setU32(&b, kVersionAt, 1);
+  reseal(&b);
+  expectRejected(b, StatusCode::kParseError, {"invalid forest file"});
+}
+
+// ---- rejections, continued -----------------------------------------------------------------
+
 TEST(ForestFile, RejectsAnotherVersionSayingWhichAndWhatThisBuildReads) {
   Bytes b = serialiseForest(tinyForest());
-  setU32(&b, kVersionAt, 2);
+  setU32(&b, kVersionAt, 3);
   reseal(&b);
-  expectRejected(b, StatusCode::kUnsupported, {"wrong version", "version 2", "reads version 1"});
+  expectRejected(b, StatusCode::kUnsupported,
+                 {"wrong version", "version 3", "reads versions 1 and 2"});
   setU32(&b, kVersionAt, 0);
-  expectRejected(b, StatusCode::kUnsupported, {"version 0", "reads version 1"});
+  expectRejected(b, StatusCode::kUnsupported, {"version 0", "reads versions 1 and 2"});
+  setU32(&b, kVersionAt, 0xffffffffu);
+  expectRejected(b, StatusCode::kUnsupported, {"version 4294967295", "reads versions 1 and 2"});
 }
 
 TEST(ForestFile, RejectsABigEndianFile) {
@@ -325,7 +433,7 @@ TEST(ForestFile, RejectsABigEndianFile) {
   for (std::size_t at : {kVersionAt, kMarkerAt, kSizeAt, kSizeAt + 4})
     std::reverse(b.begin() + std::ptrdiff_t(at), b.begin() + std::ptrdiff_t(at + 4));
   std::swap_ranges(b.begin() + kSizeAt, b.begin() + kSizeAt + 4, b.begin() + kSizeAt + 4);
-  EXPECT_EQ(Bytes(b.begin() + 8, b.begin() + 16), Bytes({0, 0, 0, 1, 1, 2, 3, 4}));
+  EXPECT_EQ(Bytes(b.begin() + 8, b.begin() + 16), Bytes({0, 0, 0, 2, 1, 2, 3, 4}));
   expectRejected(b, StatusCode::kUnsupported, {"big-endian file", "wrong endianness"});
   // Any other marker is a corrupt header.
   b[kMarkerAt] = 0x55;
@@ -382,6 +490,9 @@ TEST(ForestFile, RejectsStructurallyInvalidContentSayingWhat) {
       {kTreesAt, 3, "tree 2: its node and leaf counts run past the end"},
       {kTreesAt, 1, "unused bytes between the last tree and the checksum"},
       {kImagesAt + 4, 0x80000000u, "negative provenance"},
+      {kFrameAt, 2, "unknown frame 2 (0 or 1)"},
+      {kFrameAt, 7, "unknown frame 7 (0 or 1)"},
+      {kFrameAt, 0xffffffffu, "unknown frame 4294967295 (0 or 1)"},
       {kStringLengthAt, 4097, "4097 bytes (at most 4096)"},
       {kStringLengthAt, 4000, "runs past the end"},
       {trees[0], 0, "tree 0: 0 nodes"},
@@ -510,7 +621,8 @@ Bytes corrupt(const Bytes& good, std::mt19937& rng) {
   Bytes b = good;
   const auto at = [&](std::size_t n) { return std::size_t(rng() % n); };
   const std::vector<std::size_t> trees = treeOffsets(good);
-  std::vector<std::size_t> counts = {kTreesAt, kStringLengthAt, kClassesAt, kLayerAt};
+  std::vector<std::size_t> counts = {kTreesAt, stringLengthAt(good), kClassesAt, kLayerAt};
+  if (!isVersion1(good)) counts.push_back(kFrameAt);
   for (std::size_t t : trees) counts.insert(counts.end(), {t, t + 4});
   static const std::uint32_t kEdges[] = {
       0,          1,           2,          3, 7, 64, 65, 4096, 4097, 1u << 25, (1u << 25) + 1,
@@ -562,7 +674,8 @@ Bytes corrupt(const Bytes& good, std::mt19937& rng) {
 
 TEST(ForestFile, EveryCorruptionGivesAnErrorOrAValidForest) {
   const std::vector<Bytes> bases = {serialiseForest(handMadeForest()),
-                                    serialiseForest(randomForest(5, 3, 31))};
+                                    serialiseForest(inForearmFrame(randomForest(5, 3, 31))),
+                                    toVersion1(serialiseForest(randomForest(6, 2, 31)))};
   std::mt19937 rng(20240601);
   constexpr int kRuns = 20000;
   std::map<std::string, int> outcomes;  // the message's kind: up to the first ':' after the name
@@ -579,7 +692,11 @@ TEST(ForestFile, EveryCorruptionGivesAnErrorOrAValidForest) {
     if (r.ok()) {
       ++accepted;
       ASSERT_EQ(checkForest(*r), "") << "run " << i;
-      ASSERT_EQ(serialiseForest(*r), b) << "run " << i << ": accepted bytes are not canonical";
+      // Canonical: a version-2 file is what the writer makes; a version-1 file what it makes
+      // less the frame field.
+      const Bytes again = serialiseForest(*r);
+      ASSERT_EQ(isVersion1(b) ? toVersion1(again) : again, b)
+          << "run " << i << ": accepted bytes are not canonical";
       continue;
     }
     const std::string& m = r.status().message();

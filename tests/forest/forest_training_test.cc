@@ -12,6 +12,7 @@
 #include <random>
 
 #include "forest/forest.h"
+#include "forest/forest_frame.h"
 #include "forest/training_split.h"
 #include "hotrack/segmentation.h"
 #include "hotrack/synth.h"
@@ -117,7 +118,8 @@ TEST(ForestSamples, TheCropReadsLikeTheFullImage) {
     ASSERT_TRUE(generator->generate(index, &image).ok());
     const int w = image.frame.width(), h = image.frame.height();
     const std::vector<float> full = foregroundMm(image);
-    ForestDepth depth{full.data(), w, h, float(smallSet().camera.fx), float(smallSet().camera.fy)};
+    ForestDepth depth{full.data(), w, h, float(smallSet().camera.fx),
+                      float(smallSet().camera.fy), {}};
     TrainingSamples set;
     set.fx = depth.fx;
     set.fy = depth.fy;
@@ -361,7 +363,7 @@ TEST(ForestTraining, EvaluationAgreesWithClassifyPixel) {
   ASSERT_TRUE(forest.ok());
   const int w = image.frame.width(), h = image.frame.height();
   const std::vector<float> full = foregroundMm(image);
-  const ForestDepth depth{full.data(), w, h, trainingSamples().fx, trainingSamples().fy};
+  const ForestDepth depth{full.data(), w, h, trainingSamples().fx, trainingSamples().fy, {}};
   TrainingSamples one = trainingSamples();
   one.images = {sampleImage(image.frame.depthData(), image.labels.data(), w, h,
                             image.frame.depth_scale_mm, int(image.viewpoint), 3, sampleOptions())};
@@ -373,6 +375,112 @@ TEST(ForestTraining, EvaluationAgreesWithClassifyPixel) {
   }
   const SampleAccuracy accuracy = evaluateOnSamples(*forest, one, 2);
   EXPECT_EQ(accuracy.pixels, std::int64_t(one.images[0].hand_arm.size()));
+  EXPECT_EQ(accuracy.correct, correct);
+}
+
+// The forearm's frame (forest_frame.h): canonical up goes from the arm's centroid to the hand's.
+TEST(ForestFrame, CentroidsGiveTheForearmsDirection) {
+  auto frameOf = [](double ax, double ay, double hx, double hy, double w) {
+    ForearmCentroids c;
+    c.addArm(ax, ay, w);
+    c.addHand(hx, hy, w);
+    return c.frame();
+  };
+  // Hand above the arm: the identity. Up (0, −1) maps to (s, −c).
+  auto up = frameOf(50, 100, 50, 40, 100);
+  ASSERT_TRUE(up.has_value());
+  EXPECT_FLOAT_EQ(up->c, 1.0f);
+  EXPECT_NEAR(up->s, 0.0f, 1e-7);
+  // Hand to the right of the arm: up maps to +x.
+  auto right = frameOf(10, 50, 90, 50, 100);
+  ASSERT_TRUE(right.has_value());
+  EXPECT_NEAR(right->c, 0.0f, 1e-7);
+  EXPECT_FLOAT_EQ(right->s, 1.0f);
+  // Hand below: a half turn.
+  auto down = frameOf(50, 10, 50, 90, 100);
+  ASSERT_TRUE(down.has_value());
+  EXPECT_FLOAT_EQ(down->c, -1.0f);
+  // Too little arm or hand, or centroids on top of each other: no frame.
+  EXPECT_FALSE(frameOf(50, 100, 50, 40, kMinFrameWeight - 1).has_value());
+  EXPECT_FALSE(frameOf(50, 50, 51, 52, 100).has_value());
+  ForearmCentroids empty;
+  EXPECT_FALSE(empty.frame().has_value());
+}
+
+// Training takes each image's frame from its true labels: nearly every image has one, and it
+// points along the hand's own axis (wrist to fingers) as projected, up to the wrist's bend.
+TEST(ForestFrame, TrainingImagesHaveTheirForearmsFrame) {
+  auto generator = TrainingImageGenerator::create(smallSet());
+  ASSERT_TRUE(generator.ok());
+  int with_frame = 0, images = 0;
+  std::vector<double> errors;
+  for (std::int64_t i = 0; i < 40; ++i) {
+    TrainingImage image;
+    ASSERT_TRUE(generator->generate(i, &image).ok());
+    const int w = image.frame.width(), h = image.frame.height();
+    const SampleImage s = sampleImage(image.frame.depthData(), image.labels.data(), w, h,
+                                      image.frame.depth_scale_mm, int(image.viewpoint), i,
+                                      sampleOptions());
+    ++images;
+    if (!s.has_forearm) continue;
+    ++with_frame;
+    const CameraIntrinsics& cam = smallSet().camera;
+    const Eigen::Vector3d wrist = image.hand_pose.translation;
+    const Eigen::Vector3d ahead = wrist + 80.0 * image.hand_pose.rotation.col(1);
+    const Eigen::Vector2d axis = cam.project(ahead) - cam.project(wrist);
+    if (axis.norm() < 10) continue;  // the hand points at the camera: no direction to compare
+    const Eigen::Vector2d frame_up(s.forearm.s, -s.forearm.c);
+    errors.push_back(std::acos(std::clamp(frame_up.dot(axis.normalized()), -1.0, 1.0)) * 180 /
+                     M_PI);
+  }
+  EXPECT_GE(with_frame, images * 9 / 10);
+  ASSERT_GE(errors.size(), 20u);
+  std::sort(errors.begin(), errors.end());
+  EXPECT_LT(errors[errors.size() / 2], 30.0) << "median degrees";
+  EXPECT_LT(errors[errors.size() * 3 / 4], 60.0) << "upper quartile, degrees";
+}
+
+// A forearm-frame part forest: evaluation on samples reads each image's frame as classifyPixel
+// does with ForestDepth::frame set to it.
+TEST(ForestTraining, AForearmFrameForestEvaluatesInItsImagesFrame) {
+  auto generator = TrainingImageGenerator::create(smallSet());
+  ASSERT_TRUE(generator.ok());
+  TrainingImage image;
+  ASSERT_TRUE(generator->generate(5, &image).ok());
+  ForestTrainingOptions o = quickTraining();
+  o.max_depth = 8;
+  ASSERT_TRUE(o.forearm_frame);
+  auto forest = trainForest(trainingSamples(), ForestLayer::kParts, kAnyViewpoint, o);
+  ASSERT_TRUE(forest.ok());
+  EXPECT_TRUE(forest->forearm_frame);
+  o.forearm_frame = false;
+  auto plain = trainForest(trainingSamples(), ForestLayer::kParts, kAnyViewpoint, o);
+  ASSERT_TRUE(plain.ok());
+  EXPECT_FALSE(plain->forearm_frame);
+  // The hand–arm forest stays in the image's axes whatever the option.
+  o.forearm_frame = true;
+  o.max_depth = 3;
+  auto hand_arm = trainForest(trainingSamples(), ForestLayer::kHandArm, kAnyViewpoint, o);
+  ASSERT_TRUE(hand_arm.ok());
+  EXPECT_FALSE(hand_arm->forearm_frame);
+
+  const int w = image.frame.width(), h = image.frame.height();
+  const std::vector<float> full = foregroundMm(image);
+  TrainingSamples one = trainingSamples();
+  one.images = {sampleImage(image.frame.depthData(), image.labels.data(), w, h,
+                            image.frame.depth_scale_mm, int(image.viewpoint), 5, sampleOptions())};
+  ASSERT_TRUE(one.images[0].has_forearm);
+  ForestDepth depth{full.data(), w, h, trainingSamples().fx, trainingSamples().fy, {}};
+  depth.frame = one.images[0].forearm;
+  ASSERT_FALSE(depth.frame.identity());
+  std::int64_t correct = 0;
+  for (const SamplePixel& p : one.images[0].parts) {
+    float probs[kPartClasses];
+    classifyPixel(*forest, depth, p.x, p.y, probs);
+    correct += std::max_element(probs, probs + kPartClasses) - probs == p.cls ? 1 : 0;
+  }
+  const SampleAccuracy accuracy = evaluateOnSamples(*forest, one, 2);
+  EXPECT_EQ(accuracy.pixels, std::int64_t(one.images[0].parts.size()));
   EXPECT_EQ(accuracy.correct, correct);
 }
 
