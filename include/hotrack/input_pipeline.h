@@ -21,6 +21,9 @@ inline namespace HOTRACK_ABI_NAMESPACE {
 
 struct HOTRACK_EXPORT InputOptions {
   DepthRangeOptions depth;
+  /// The supporting plane's removal after the depth cut; on by default here (off in a bare
+  /// SupportPlaneOptions).
+  SupportPlaneOptions plane{true};
   ObjectSegmentationOptions object;
   QuadtreeOptions quadtree;
 

@@ -89,6 +89,42 @@ struct HOTRACK_EXPORT DepthRangeOptions {
   Status validate() const;
 };
 
+/// Removal of a supporting plane (a table under the hand) from the hand's pixels, after the
+/// depth cut. A table inside the depth cut is most of the foreground in a grasp from above: every
+/// later stage (the forests above all) would spend most of its time on it, and the region of
+/// interest would span it. The plane is found by RANSAC on a grid of the hand's pixels, in the
+/// space (x, y, 1/depth), where a plane of the scene is a plane too (no intrinsics needed), and
+/// refit by least squares on its inliers. It is removed only when it is large and nothing
+/// much lies behind it (a table hides what is below it; a palm held up to the camera has its
+/// forearm behind it and is too small anyway).
+struct HOTRACK_EXPORT SupportPlaneOptions {
+  /// Look for the plane; default false here (SegmentedFrame::compute without these options
+  /// never removes one); the tracker turns it on (TrackerOptions::support_plane).
+  bool enabled = false;
+  /// A pixel within this depth of the plane, along its ray, is on the plane; mm, 1 to 100,
+  /// default 10 (sensor noise is 1–4 mm at 0.3–1 m; a finger resting on the table shows its top
+  /// 12–20 mm above it).
+  double tolerance_mm = 10.0;
+  /// The plane must hold at least this share of the image's pixels; 0 to 1, default 0.15
+  /// (11520 px at 320×240). A hand held flat with its forearm is a plane too, of up to about
+  /// 9000 px at 30 cm on that camera.
+  double min_area_fraction = 0.15;
+  /// ... and at least this share of the hand's kept pixels; 0 to 1, default 0.25.
+  double min_inlier_fraction = 0.25;
+  /// ... and something must lie in front of it (what it supports): at least this share of the
+  /// image's pixels nearer than the plane; 0 to 1, default 0.005 (384 px at 320×240).
+  double min_front_fraction = 0.005;
+  /// Off-plane pixels behind the plane may be at most this share of those in front of it;
+  /// 0 to 1, default 0.1.
+  double max_behind_fraction = 0.1;
+  /// RANSAC draws; 1 to 10000, default 64 (the table is usually most of the grid: 64 draws
+  /// miss a plane of 30 % of the points with probability 0.2 %). Deterministic: the same
+  /// frame gives the same plane.
+  int iterations = 64;
+  /// ok, or an error naming the field, e.g. "plane.tolerance_mm = 0: must be 1 to 100".
+  Status validate() const;
+};
+
 /// Colour-based object segmentation (§3).
 struct HOTRACK_EXPORT ObjectSegmentationOptions {
   /// The object's colour ranges; a pixel is object-coloured when it matches any of them (at most
@@ -124,6 +160,11 @@ class HOTRACK_EXPORT SegmentedFrame {
   /// reading in range is not an error here: the outputs are all zero and roi() is empty.
   Status compute(const RgbdFrameView& frame, const DepthRangeOptions& depth_options,
                  const ObjectSegmentationOptions& object_options);
+  /// The same, then the supporting plane removed from the hand's pixels when plane_options
+  /// finds one (SupportPlaneOptions), and roi() shrunk to what is left (with its margin).
+  Status compute(const RgbdFrameView& frame, const DepthRangeOptions& depth_options,
+                 const ObjectSegmentationOptions& object_options,
+                 const SupportPlaneOptions& plane_options);
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -138,6 +179,8 @@ class HOTRACK_EXPORT SegmentedFrame {
   const std::uint8_t* objectMask() const { return object_mask_.data(); }
   int handPixelCount() const { return hand_pixels_; }
   int objectPixelCount() const { return object_pixels_; }
+  /// Pixels removed as the supporting plane (0 when none was found or removal is off).
+  int planePixelCount() const { return plane_pixels_; }
 
  private:
   void resize(int width, int height);
@@ -148,6 +191,7 @@ class HOTRACK_EXPORT SegmentedFrame {
   PixelRect roi_;
   int hand_pixels_ = 0;
   int object_pixels_ = 0;
+  int plane_pixels_ = 0;
   std::vector<float> hand_depth_;
   std::vector<float> object_depth_;
   std::vector<std::uint8_t> object_mask_;
@@ -156,6 +200,7 @@ class HOTRACK_EXPORT SegmentedFrame {
   std::vector<std::uint8_t> scratch_mask_;
   std::vector<std::int32_t> blob_stack_;
   std::vector<std::int32_t> blob_pixels_;
+  std::vector<float> plane_points_;  // RANSAC grid: x, y, 1/d per point
 };
 
 }  // namespace HOTRACK_ABI_NAMESPACE

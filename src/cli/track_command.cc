@@ -46,6 +46,7 @@ struct TrackCliOptions {
   bool no_occlusion = false;
   bool no_contact = false;
   bool no_object_turns = false;
+  bool keep_plane = false;
   bool no_temporal = false;
   bool data_only = false;
   bool quiet = false;
@@ -182,6 +183,7 @@ hotrack::Status applyFlags(const TrackCliOptions& o, bool has_labels,
   if (o.no_occlusion) options->weights.occlusion = 0;
   if (o.no_contact) options->weights.contact = 0;
   if (o.no_object_turns) options->object_turns = false;
+  if (o.keep_plane) options->input.plane.enabled = false;
   if (o.no_temporal) options->weights.temporal = 0;
   if (o.data_only) {
     options->weights = hotrack::EnergyWeights{0, 0, 0, 0, 0, 0};
@@ -432,6 +434,8 @@ Command addTrackCommand(CLI::App& app) {
   sub->add_flag("--no-object-turns", o->no_object_turns,
                 "Ablation: no quarter-turn check of the object after the selection");
   sub->add_flag("--no-temporal", o->no_temporal, "Ablation: w_t = 0");
+  sub->add_flag("--keep-plane", o->keep_plane,
+                "Do not remove a supporting plane (a table) after the depth cut");
   sub->add_flag("--data-only", o->data_only, "Ablation: E_a alone, one proposal");
   sub->add_flag("--quiet", o->quiet, "No progress bar");
   sub->add_flag("--init-from-groundtruth", o->init_from_truth,

@@ -10,6 +10,7 @@ inline namespace HOTRACK_ABI_NAMESPACE {
 
 Status InputOptions::validate() const {
   HOTRACK_RETURN_IF_ERROR(depth.validate());
+  HOTRACK_RETURN_IF_ERROR(plane.validate());
   HOTRACK_RETURN_IF_ERROR(object.validate());
   return quadtree.validate();
 }
@@ -22,7 +23,7 @@ Status InputPipeline::segment(const RgbdFrameView& frame, const CameraIntrinsics
   HOTRACK_RETURN_IF_ERROR(options.validate());
   HOTRACK_RETURN_IF_ERROR(camera.validate());
   HOTRACK_RETURN_IF_ERROR(frame.validate(camera.width, camera.height));
-  HOTRACK_RETURN_IF_ERROR(segmented_.compute(frame, options.depth, options.object));
+  HOTRACK_RETURN_IF_ERROR(segmented_.compute(frame, options.depth, options.object, options.plane));
   camera_ = camera;
   options_.depth = options.depth;  // the object colours are not needed after segmentation
   options_.quadtree = options.quadtree;

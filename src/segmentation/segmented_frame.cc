@@ -76,6 +76,7 @@ void SegmentedFrame::clearRoi() {
   roi_ = PixelRect{};
   hand_pixels_ = 0;
   object_pixels_ = 0;
+  plane_pixels_ = 0;
 }
 
 Status SegmentedFrame::compute(const RgbdFrameView& frame, const DepthRangeOptions& depth_options,
