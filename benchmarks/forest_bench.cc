@@ -9,7 +9,9 @@
 // Forests: "random", 3 trees of depth 20 grown with random splits on images 0–7 (see
 // forest/inference_random_forest.h: paths as long and varied as a trained forest's), and
 // "hand_arm", the shipped models/forest/hand_arm.htf when it exists (or the file named by
-// HOTRACK_FOREST_MODEL).
+// HOTRACK_FOREST_MODEL), and "parts_front_turned", the shipped parts_front.htf (or
+// HOTRACK_PARTS_MODEL) on every foreground pixel, its offsets turned by the image's forearm frame
+// (from its labels) when it is a forearm-frame forest ("parts_front" otherwise).
 // Counters: ns_per_visit (wall time / node visits, visits counted as classifyPixel counts them:
 // each node of each tree's path, the leaf included), visits_per_pixel, ns_per_pixel. Goal:
 // ns_per_visit <= 6. Printed after the run: "forest-floor-ratio <forest>" = simd_1_thread time /
@@ -31,6 +33,7 @@
 
 #include "bench_support.h"
 #include "energy/pair_kernels.h"
+#include "forest/forest_frame.h"
 #include "forest/forest_inference.h"
 #include "forest/forest_io.h"
 #include "forest/inference_random_forest.h"
@@ -47,6 +50,7 @@ struct Case {
   std::string name;
   Forest forest;
   ForestEvaluator evaluator;
+  ForestDepth depth;        // the setup's, with the frame this case reads in
   std::int64_t visits = 0;  // per classification of all pixels
   // The visits, for the floor: global node, probe pixels (row-major, clamped into the image).
   std::vector<std::int32_t> visit_node, visit_a, visit_b;
@@ -56,6 +60,7 @@ struct Setup {
   std::vector<float> mm;
   ForestDepth depth;
   std::vector<std::int32_t> xs, ys;
+  ProbeFrame forearm;  // of the classified image, from its labels
   std::vector<std::unique_ptr<Case>> cases;
 };
 
@@ -68,35 +73,38 @@ int clampedIndex(const ForestDepth& d, int x, int y) {
 // Counts the visits and records them (tree by tree, path by path).
 void recordVisits(const Setup& s, Case& c) {
   std::vector<float> probs(std::size_t(c.forest.classes()));
+  const ForestDepth& depth = c.depth;
   c.visits = 0;
   for (std::size_t i = 0; i < s.xs.size(); ++i)
-    c.visits += classifyPixel(c.forest, s.depth, s.xs[i], s.ys[i], probs.data());
+    c.visits += classifyPixel(c.forest, depth, s.xs[i], s.ys[i], probs.data());
   for (std::size_t t = 0; t < c.forest.trees.size(); ++t) {
     const DecisionTree& tree = c.forest.trees[t];
     const int base = c.evaluator.nodeBase(int(t));
     for (std::size_t i = 0; i < s.xs.size(); ++i) {
       const int x = s.xs[i], y = s.ys[i];
-      const float d = s.depth.mm[std::size_t(y) * s.depth.width + x];
-      const float sx = s.depth.fx / d, sy = s.depth.fy / d;
+      const float d = depth.mm[std::size_t(y) * depth.width + x];
+      const ProbeScales k = probeScales(depth.fx, depth.fy, d, depth.frame);
       int node = 0;
       for (;;) {
         const std::size_t n = std::size_t(node);
         c.visit_node.push_back(base + node);
-        c.visit_a.push_back(
-            clampedIndex(s.depth, probeIndex(x, sx, tree.ux[n]), probeIndex(y, sy, tree.uy[n])));
-        c.visit_b.push_back(
-            clampedIndex(s.depth, probeIndex(x, sx, tree.vx[n]), probeIndex(y, sy, tree.vy[n])));
+        c.visit_a.push_back(clampedIndex(depth, probeX(x, k, tree.ux[n], tree.uy[n]),
+                                         probeY(y, k, tree.ux[n], tree.uy[n])));
+        c.visit_b.push_back(clampedIndex(depth, probeX(x, k, tree.vx[n], tree.vy[n]),
+                                         probeY(y, k, tree.vx[n], tree.vy[n])));
         if (tree.child[n] < 0) break;
-        node = tree.child[n] + (splitFeature(tree, node, s.depth, x, y, d) >= tree.threshold[n]);
+        node = tree.child[n] + (splitFeature(tree, node, depth, x, y, d) >= tree.threshold[n]);
       }
     }
   }
 }
 
-bool addCase(Setup& s, const std::string& name, Forest forest) {
+bool addCase(Setup& s, const std::string& name, Forest forest, ProbeFrame frame = {}) {
   auto c = std::make_unique<Case>();
   c->name = name;
   c->forest = std::move(forest);
+  c->depth = s.depth;
+  c->depth.frame = frame;
   auto e = ForestEvaluator::create(c->forest);
   if (!e.ok()) {
     std::fprintf(stderr, "forest %s: %s\n", name.c_str(), e.status().toString().c_str());
@@ -108,11 +116,10 @@ bool addCase(Setup& s, const std::string& name, Forest forest) {
   return true;
 }
 
-std::string modelPath() {
-  const char* env = std::getenv("HOTRACK_FOREST_MODEL");
+std::string modelPath(const char* env_name, const char* file) {
+  const char* env = std::getenv(env_name);
   if (env != nullptr && *env != '\0') return env;
-  return (std::filesystem::path(__FILE__).parent_path().parent_path() / "models" / "forest" /
-          "hand_arm.htf")
+  return (std::filesystem::path(__FILE__).parent_path().parent_path() / "models" / "forest" / file)
       .string();
 }
 
@@ -137,6 +144,16 @@ bool makeSetup(Setup& s) {
     }
     if (i == kBenchImage) {
       s.depth = foregroundDepth(image, options.camera, &s.mm);
+      ForearmCentroids centroids;
+      for (int k = 0; k < image.frame.width() * image.frame.height(); ++k) {
+        const int label = image.labels[std::size_t(k)];
+        const int x = k % image.frame.width(), y = k / image.frame.width();
+        if (s.mm[std::size_t(k)] <= 0) continue;
+        if (label == int(PartLabel::kArm)) centroids.addArm(x, y, 1.0);
+        if (label >= int(PartLabel::kPalm) && label < int(PartLabel::kObject))
+          centroids.addHand(x, y, 1.0);
+      }
+      if (const auto frame = centroids.frame()) s.forearm = *frame;
       break;
     }
     grow_depth.push_back(foregroundDepth(image, options.camera, &grow_mm[std::size_t(i)]));
@@ -160,7 +177,7 @@ bool makeSetup(Setup& s) {
   grow.max_depth = 20;
   grow.seed = 1;
   if (!addCase(s, "random", growRandomForest(grow_depth, samples, grow))) return false;
-  const std::string path = modelPath();
+  const std::string path = modelPath("HOTRACK_FOREST_MODEL", "hand_arm.htf");
   if (std::filesystem::exists(path)) {
     auto forest = loadForest(path);
     if (!forest.ok()) {
@@ -168,6 +185,20 @@ bool makeSetup(Setup& s) {
       return false;
     }
     if (!addCase(s, "hand_arm", std::move(*forest))) return false;
+  }
+  // The front part forest on every foreground pixel, its offsets turned by the image's
+  // forearm frame when it is a forearm-frame forest (the turned traversal's extra arithmetic).
+  const std::string parts = modelPath("HOTRACK_PARTS_MODEL", "parts_front.htf");
+  if (std::filesystem::exists(parts)) {
+    auto forest = loadForest(parts);
+    if (!forest.ok()) {
+      std::fprintf(stderr, "%s\n", forest.status().toString().c_str());
+      return false;
+    }
+    const ProbeFrame frame = forest->forearm_frame ? s.forearm : ProbeFrame();
+    if (!addCase(s, forest->forearm_frame ? "parts_front_turned" : "parts_front",
+                 std::move(*forest), frame))
+      return false;
   }
   return true;
 }
@@ -187,24 +218,24 @@ void runForest(benchmark::State& state, const Case* c, Method method) {
   options.threads = method == Method::kSimdTwoThreads ? 2 : 1;
   auto runner = ForestRunner::create(options);
   // The first call starts the worker: not timed.
-  runner.value()->classify(c->evaluator, s.depth, s.xs.data(), s.ys.data(), count, probs.data());
+  runner.value()->classify(c->evaluator, c->depth, s.xs.data(), s.ys.data(), count, probs.data());
   std::int64_t visits = 0, checksum = 0;
   const auto start = std::chrono::steady_clock::now();
   for (auto _ : state) {
     switch (method) {
       case Method::kScalar:
         for (int i = 0; i < count; ++i) {
-          visits += classifyPixel(c->forest, s.depth, s.xs[std::size_t(i)], s.ys[std::size_t(i)],
+          visits += classifyPixel(c->forest, c->depth, s.xs[std::size_t(i)], s.ys[std::size_t(i)],
                                   probs.data() + std::size_t(i) * c->forest.classes());
         }
         break;
       case Method::kSimd:
       case Method::kSimdTwoThreads:
-        visits += runner.value()->classify(c->evaluator, s.depth, s.xs.data(), s.ys.data(), count,
+        visits += runner.value()->classify(c->evaluator, c->depth, s.xs.data(), s.ys.data(), count,
                                            probs.data());
         break;
       case Method::kFloor:
-        checksum += gatherFloor(c->evaluator, s.depth, c->visit_node.data(), c->visit_a.data(),
+        checksum += gatherFloor(c->evaluator, c->depth, c->visit_node.data(), c->visit_a.data(),
                                 c->visit_b.data(), std::int64_t(c->visit_node.size()));
         visits += std::int64_t(c->visit_node.size());
         break;

@@ -117,10 +117,8 @@ struct ForestClassifier::Impl {
   std::optional<HandViewpoint> forced;
   int last_viewpoint = -1;
   long long last_visits = 0;
-  // The forearm's frame of the last frame that showed one: a frame whose arm is out of view
-  // keeps it (the hand turns little between frames); identity before the first.
+  // The forearm's frame of the last frame (forearmFrame); identity before the first.
   internal::ProbeFrame forearm;
-  bool forearm_seen = false;
 
   // Per-frame scratch, reused.
   std::vector<std::int32_t> xs, ys;          // foreground pixels
@@ -130,6 +128,10 @@ struct ForestClassifier::Impl {
   std::vector<float> layer2, candidate;      // m × 7
 
   int choosePartForest(const PartClassifierInput& input, const Eigen::Vector3d& centre);
+  internal::ProbeFrame forearmFrame(const internal::ForearmCentroids& centroids,
+                                    const internal::ForearmCentroids& border,
+                                    const PartClassifierInput& input,
+                                    const Eigen::Vector3d& centre) const;
   void runParts(int slot, const ForestDepth& depth, std::vector<float>* probs);
 };
 
@@ -141,6 +143,24 @@ void ForestClassifier::Impl::runParts(int slot, const ForestDepth& depth,
   ForestDepth turned = depth;
   if (engine.forearmFrame()) turned.frame = forearm;
   last_visits += engine.classify(turned, hand_xs.data(), hand_ys.data(), m, probs->data());
+}
+
+// The forearm's frame (forest_frame.h): from layer one's arm and hand, else from the
+// foreground on the image's border, else from the previous pose's hand axis (wrist to fingers)
+// as projected at the hand's centre, else the last frame's.
+internal::ProbeFrame ForestClassifier::Impl::forearmFrame(
+    const internal::ForearmCentroids& centroids, const internal::ForearmCentroids& border,
+    const PartClassifierInput& input, const Eigen::Vector3d& centre) const {
+  if (auto frame = centroids.frame()) return *frame;
+  if (auto frame = border.frame(internal::kMinBorderWeight)) return *frame;
+  if (input.previous_hand_rotation && centre.z() > 0) {
+    const Eigen::Vector3d ahead = centre + 50.0 * input.previous_hand_rotation->col(1);
+    if (ahead.z() > 0) {
+      const Eigen::Vector2d axis = input.camera.project(ahead) - input.camera.project(centre);
+      if (auto frame = internal::frameAlong(axis.x(), axis.y())) return *frame;
+    }
+  }
+  return forearm;
 }
 
 int ForestClassifier::Impl::choosePartForest(const PartClassifierInput& input,
@@ -251,12 +271,16 @@ Status ForestClassifier::classify(const PartClassifierInput& input, PartHistogra
   s.hand_xs.clear();
   s.hand_ys.clear();
   s.hand_index.clear();
-  internal::ForearmCentroids centroids;
+  internal::ForearmCentroids centroids, border;
   for (int i = 0; i < n; ++i) {
     const float* p = &s.layer1[std::size_t(i) * internal::kHandArmClasses];
     // Layer one's arg-max, as training's labels: the frame is the same estimate.
-    if (p[1] > p[0] && p[1] >= p[2]) centroids.addArm(s.xs[i], s.ys[i], 1.0);
-    if (p[2] > p[0] && p[2] > p[1]) centroids.addHand(s.xs[i], s.ys[i], 1.0);
+    const bool arm = p[1] > p[0] && p[1] >= p[2], hand = p[2] > p[0] && p[2] > p[1];
+    if (arm) centroids.addArm(s.xs[i], s.ys[i], 1.0);
+    if (hand) centroids.addHand(s.xs[i], s.ys[i], 1.0), border.addHand(s.xs[i], s.ys[i], 1.0);
+    const bool on_border =
+        s.xs[i] == 0 || s.ys[i] == 0 || s.xs[i] == width - 1 || s.ys[i] == height - 1;
+    if ((arm || hand) && on_border) border.addArm(s.xs[i], s.ys[i], 1.0);
     float* b = bins + (std::size_t(s.ys[i]) * width + s.xs[i]) * kNumPartLabels;
     b[std::size_t(PartLabel::kBackground)] = p[0];
     b[std::size_t(PartLabel::kArm)] = p[1];
@@ -268,7 +292,7 @@ Status ForestClassifier::classify(const PartClassifierInput& input, PartHistogra
       b[std::size_t(PartLabel::kBackground)] += p[2];  // too unlikely to split into parts
     }
   }
-  if (const auto frame = centroids.frame()) s.forearm = *frame, s.forearm_seen = true;
+  s.forearm = s.forearmFrame(centroids, border, input, centre);
   const int m = static_cast<int>(s.hand_xs.size());
   if (m == 0) return Status();
 

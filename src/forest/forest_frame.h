@@ -10,6 +10,10 @@
 // Training takes the direction from the true labels, inference from layer one's
 // probabilities; the same estimator gives both.
 //
+// Where the arm does not show (the hand enters the image from its edge, or a sleeve), the
+// classifier falls back to the foreground on the image's border (where the forearm leaves the
+// image), then to the previous frame's hand axis as projected, then to the last frame it had.
+//
 // The frame: canonical "up" (0, −1) in the forest's offsets maps to the unit direction
 // (ax, ay) from the arm's centroid to the hand's, i.e. c = −ay, s = ax (ProbeFrame, forest.h).
 #pragma once
@@ -25,6 +29,20 @@ namespace hotrack::internal {
 /// give no direction: the arm is out of view or the split is noise.
 inline constexpr double kMinFrameWeight = 40.0;
 inline constexpr double kMinCentroidGapPx = 4.0;
+/// When the arm is out of view, the foreground pixels on the image's border stand for it (the
+/// forearm leaves the image there): at least this many.
+inline constexpr double kMinBorderWeight = 5.0;
+
+/// The frame whose up (0, −1) is the image direction (dx, dy) (not normalised; none when it is
+/// shorter than kMinCentroidGapPx).
+inline std::optional<ProbeFrame> frameAlong(double dx, double dy) {
+  const double gap = std::hypot(dx, dy);
+  if (!(gap >= kMinCentroidGapPx)) return std::nullopt;
+  ProbeFrame f;
+  f.c = static_cast<float>(-dy / gap);
+  f.s = static_cast<float>(dx / gap);
+  return f;
+}
 
 /// Weighted image positions of arm and hand pixels.
 struct ForearmCentroids {
@@ -34,16 +52,10 @@ struct ForearmCentroids {
   void addArm(double x, double y, double w) { arm_w += w, arm_x += w * x, arm_y += w * y; }
   void addHand(double x, double y, double w) { hand_w += w, hand_x += w * x, hand_y += w * y; }
 
-  /// The forearm's frame, or none (see kMinFrameWeight).
-  std::optional<ProbeFrame> frame() const {
-    if (arm_w < kMinFrameWeight || hand_w < kMinFrameWeight) return std::nullopt;
-    const double dx = hand_x / hand_w - arm_x / arm_w, dy = hand_y / hand_w - arm_y / arm_w;
-    const double gap = std::hypot(dx, dy);
-    if (!(gap >= kMinCentroidGapPx)) return std::nullopt;
-    ProbeFrame f;
-    f.c = static_cast<float>(-dy / gap);
-    f.s = static_cast<float>(dx / gap);
-    return f;
+  /// The forearm's frame, or none (see kMinFrameWeight; `min_arm` replaces it for the arm).
+  std::optional<ProbeFrame> frame(double min_arm = kMinFrameWeight) const {
+    if (arm_w < min_arm || hand_w < kMinFrameWeight) return std::nullopt;
+    return frameAlong(hand_x / hand_w - arm_x / arm_w, hand_y / hand_w - arm_y / arm_w);
   }
 };
 
