@@ -5,7 +5,9 @@
 // Exactness. The traversal reaches the same leaf as findLeaf / classifyPixel on every pixel and
 // tree: it computes the probes with probeIndex's rounding in float (scale = focal / d by
 // division, pixel + scale·u, then + 0.5, then floor; the product is kept from being fused into
-// an FMA), reads the depth as ForestDepth::read does, and compares f >= threshold. The
+// an FMA; with a turned frame, ForestDepth::frame, pixel + (a·u_x + b·u_y) with the scales of
+// probeScales, neither product fused), reads the depth as ForestDepth::read does, and compares
+// f >= threshold. The
 // distributions are then summed tree by tree and scaled by 1 / trees as classifyPixel does, so
 // the probabilities are bitwise equal to its output (tests/forest/forest_inference_test.cc
 // checks every compiled target).

@@ -200,6 +200,61 @@ TEST(ForestClassifier, SetHandSideRereadsMirroredForests) {
   EXPECT_FLOAT_EQ(arm_at(10), 1.0f);
 }
 
+// Forearm-frame part forests (forest_frame.h) turn their offsets by the forearm's direction;
+// without an arm in view it comes from the foreground on the image's border, else from the
+// previous pose's hand axis. Here every part forest probes 37.5 mm "up" in its frame (3 px at
+// 500 mm): palm while the probe stays on the foreground, thumb once it leaves it. Layer one
+// says hand everywhere (no arm). A vertical bar of hand, x 17…22; at its bottom row (y 19) the
+// probe "up" stays on the bar in the image's axes and leaves it when up is turned to point down.
+TEST(ForestClassifier, TheForearmFrameFallsBackToTheBorderThenThePreviousPose) {
+  hotrack_test::TempDir dir("forest_classifier_frame");
+  ASSERT_TRUE(internal::saveForest(forestOf(ForestLayer::kHandArm, -1,
+                                            constantTree({0.0f, 0.0f, 1.0f})),
+                                   dir.path() + "/hand_arm.htf")
+                  .ok());
+  DecisionTree up;
+  up.ux = {0, 0, 0}, up.uy = {-37.5f, 0, 0}, up.vx = {0, 0, 0}, up.vy = {0, 0, 0};
+  up.threshold = {1000.0f, 0, 0};
+  up.child = {1, -1, -2};
+  up.leaf_probs = partOnly(1);  // palm: the probe read the bar
+  const std::vector<float> thumb = partOnly(2);
+  up.leaf_probs.insert(up.leaf_probs.end(), thumb.begin(), thumb.end());
+  for (int slot = 0; slot < 5; ++slot) {
+    Forest f = forestOf(ForestLayer::kParts, slot == 4 ? -1 : slot, up);
+    f.forearm_frame = true;
+    ASSERT_TRUE(internal::saveForest(f, dir.path() + "/" + kFiles[slot]).ok());
+  }
+  ForestClassifierOptions options;
+  options.model_dir = dir.path();
+  auto partAtTheBottom = [&](int top, std::optional<Eigen::Matrix3d> previous) {
+    auto classifier = ForestClassifier::load(options);
+    EXPECT_TRUE(classifier.ok());
+    Scene scene;
+    std::fill(scene.depth.begin(), scene.depth.end(), 0.0f);
+    std::fill(scene.raw.begin(), scene.raw.end(), 0);
+    std::fill(scene.mask.begin(), scene.mask.end(), 0);
+    for (int y = top; y < 20; ++y)
+      for (int x = 17; x < 23; ++x) scene.depth[std::size_t(y) * Scene::kW + x] = 500;
+    PartClassifierInput in = scene.input();
+    in.previous_hand_rotation = previous;
+    (*classifier)->forceViewpoint(HandViewpoint::kFront);
+    PartHistograms out;
+    EXPECT_TRUE((*classifier)->classify(in, &out).ok());
+    const float* b = out.pixel(19, 19);
+    return b[int(PartLabel::kThumb)] > b[int(PartLabel::kPalm)] ? PartLabel::kThumb
+                                                               : PartLabel::kPalm;
+  };
+  // Not on the border, no previous pose: the image's axes (up is up), the probe stays on.
+  EXPECT_EQ(partAtTheBottom(5, std::nullopt), PartLabel::kPalm);
+  // The bar enters from the top border: the forearm comes from there, up points down.
+  EXPECT_EQ(partAtTheBottom(0, std::nullopt), PartLabel::kThumb);
+  // The previous pose's hand axis (its y, wrist to fingers): identity points down the image.
+  EXPECT_EQ(partAtTheBottom(5, Eigen::Matrix3d::Identity()), PartLabel::kThumb);
+  EXPECT_EQ(partAtTheBottom(5, Eigen::Matrix3d(Eigen::AngleAxisd(3.14159265358979,
+                                                                 Eigen::Vector3d::UnitZ()))),
+            PartLabel::kPalm);
+}
+
 TEST(ForestClassifier, LoadErrorsNameTheFile) {
   hotrack_test::TempDir dir("forest_classifier_errors");
   ForestClassifierOptions options;
