@@ -29,6 +29,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bench_support.h"
@@ -177,28 +178,22 @@ bool makeSetup(Setup& s) {
   grow.max_depth = 20;
   grow.seed = 1;
   if (!addCase(s, "random", growRandomForest(grow_depth, samples, grow))) return false;
-  const std::string path = modelPath("HOTRACK_FOREST_MODEL", "hand_arm.htf");
-  if (std::filesystem::exists(path)) {
+  // The shipped hand_arm forest, and the front part forest on every foreground pixel, its
+  // offsets turned by the image's forearm frame when it is a forearm-frame forest (the turned
+  // traversal's extra arithmetic).
+  for (const auto& [env, file] : {std::pair{"HOTRACK_FOREST_MODEL", "hand_arm.htf"},
+                                  std::pair{"HOTRACK_PARTS_MODEL", "parts_front.htf"}}) {
+    const std::string path = modelPath(env, file);
+    if (!std::filesystem::exists(path)) continue;
     auto forest = loadForest(path);
     if (!forest.ok()) {
       std::fprintf(stderr, "%s\n", forest.status().toString().c_str());
       return false;
     }
-    if (!addCase(s, "hand_arm", std::move(*forest))) return false;
-  }
-  // The front part forest on every foreground pixel, its offsets turned by the image's
-  // forearm frame when it is a forearm-frame forest (the turned traversal's extra arithmetic).
-  const std::string parts = modelPath("HOTRACK_PARTS_MODEL", "parts_front.htf");
-  if (std::filesystem::exists(parts)) {
-    auto forest = loadForest(parts);
-    if (!forest.ok()) {
-      std::fprintf(stderr, "%s\n", forest.status().toString().c_str());
-      return false;
-    }
+    std::string name = std::filesystem::path(file).stem().string();
+    if (forest->forearm_frame) name += "_turned";
     const ProbeFrame frame = forest->forearm_frame ? s.forearm : ProbeFrame();
-    if (!addCase(s, forest->forearm_frame ? "parts_front_turned" : "parts_front",
-                 std::move(*forest), frame))
-      return false;
+    if (!addCase(s, name, std::move(*forest), frame)) return false;
   }
   return true;
 }

@@ -45,6 +45,28 @@ std::vector<std::uint8_t> classified(ForestClassifier& classifier, const RgbdFra
   return out;
 }
 
+// An image's depth and labels moved pixel by pixel: (x, y) goes to index to(x, y) of a frame
+// of `width` × `height`.
+struct Moved {
+  RgbdFrame frame;
+  std::vector<std::uint8_t> labels;
+};
+template <class To>
+Moved moved(const TrainingImage& image, int width, int height, To to) {
+  Moved m;
+  m.frame.resize(width, height, false);
+  m.frame.depth_scale_mm = image.frame.depth_scale_mm;
+  m.labels.assign(image.labels.size(), 0);
+  const int w = image.frame.width(), h = image.frame.height();
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      m.frame.depthData()[to(x, y)] = image.frame.depthData()[std::size_t(y) * w + x];
+      m.labels[to(x, y)] = image.labels[std::size_t(y) * w + x];
+    }
+  }
+  return m;
+}
+
 // A quarter turn clockwise of the image: pixel (x, y) goes to (H − 1 − y, x); the camera turns
 // with it (its focal lengths swap; the generator's camera has fx = fy so that pixels stay square).
 TEST(ShippedForests, AHandTurnedAQuarterInTheImageGetsTheSameParts) {
@@ -67,26 +89,18 @@ TEST(ShippedForests, AHandTurnedAQuarterInTheImageGetsTheSameParts) {
     turned_cam.width = h, turned_cam.height = w;
     turned_cam.fx = cam.fy, turned_cam.fy = cam.fx;
     turned_cam.cx = (h - 1) - cam.cy, turned_cam.cy = cam.cx;
-    RgbdFrame turned;
-    turned.resize(h, w, false);
-    turned.depth_scale_mm = image.frame.depth_scale_mm;
-    std::vector<std::uint8_t> turned_labels(image.labels.size());
-    for (int y = 0; y < h; ++y) {
-      for (int x = 0; x < w; ++x) {
-        const std::size_t to = std::size_t(x) * h + std::size_t(h - 1 - y);
-        turned.depthData()[to] = image.frame.depthData()[std::size_t(y) * w + x];
-        turned_labels[to] = image.labels[std::size_t(y) * w + x];
-      }
-    }
+    auto to = [h](int x, int y) { return std::size_t(x) * h + std::size_t(h - 1 - y); };
+    const Moved turned = moved(image, h, w, to);
     const auto a = classified(**classifier, image.frame, image.labels, cam, image.viewpoint);
-    const auto b = classified(**classifier, turned, turned_labels, turned_cam, image.viewpoint);
+    const auto b =
+        classified(**classifier, turned.frame, turned.labels, turned_cam, image.viewpoint);
     for (int y = 0; y < h; ++y) {
       for (int x = 0; x < w; ++x) {
         const std::uint8_t truth = image.labels[std::size_t(y) * w + x];
         if (truth < std::uint8_t(PartLabel::kPalm) || truth > std::uint8_t(PartLabel::kLittle))
           continue;
         const std::uint8_t here = a[std::size_t(y) * w + x];
-        const std::uint8_t there = b[std::size_t(x) * h + std::size_t(h - 1 - y)];
+        const std::uint8_t there = b[to(x, y)];
         if (here == 255) continue;
         ++hand;
         same += here == there;
@@ -127,25 +141,17 @@ TEST(ShippedForests, AMirroredImageOfALeftHandGetsTheSameParts) {
     const int w = cam.width, h = cam.height;
     CameraIntrinsics mirrored_cam = cam;
     mirrored_cam.cx = (w - 1) - cam.cx;
-    RgbdFrame mirrored;
-    mirrored.resize(w, h, false);
-    mirrored.depth_scale_mm = image.frame.depth_scale_mm;
-    std::vector<std::uint8_t> mirrored_labels(image.labels.size());
-    for (int y = 0; y < h; ++y) {
-      for (int x = 0; x < w; ++x) {
-        const std::size_t to = std::size_t(y) * w + std::size_t(w - 1 - x);
-        mirrored.depthData()[to] = image.frame.depthData()[std::size_t(y) * w + x];
-        mirrored_labels[to] = image.labels[std::size_t(y) * w + x];
-      }
-    }
+    auto to = [w](int x, int y) { return std::size_t(y) * w + std::size_t(w - 1 - x); };
+    const Moved mirrored = moved(image, w, h, to);
     const auto a = classified(**right, image.frame, image.labels, cam, image.viewpoint);
-    const auto b = classified(**left, mirrored, mirrored_labels, mirrored_cam, image.viewpoint);
+    const auto b =
+        classified(**left, mirrored.frame, mirrored.labels, mirrored_cam, image.viewpoint);
     for (int y = 0; y < h; ++y) {
       for (int x = 0; x < w; ++x) {
         const std::uint8_t here = a[std::size_t(y) * w + x];
         if (here == 255) continue;
         ++hand;
-        same += here == b[std::size_t(y) * w + std::size_t(w - 1 - x)];
+        same += here == b[to(x, y)];
       }
     }
   }

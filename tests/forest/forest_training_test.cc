@@ -352,6 +352,35 @@ TEST(ForestTraining, BalancedClassesStillGiveValidForests) {
   EXPECT_EQ(checkForest(*forest), "");
 }
 
+// evaluateOnSamples on image `index` (its samples of the forest's layer) against classifyPixel
+// on the full image, in the image's forearm frame when the forest is a forearm-frame forest.
+static void expectEvaluationAgrees(const Forest& forest, const TrainingImage& image,
+                                   std::int64_t index) {
+  const int w = image.frame.width(), h = image.frame.height();
+  const std::vector<float> full = foregroundMm(image);
+  TrainingSamples one = trainingSamples();
+  one.images = {sampleImage(image.frame.depthData(), image.labels.data(), w, h,
+                            image.frame.depth_scale_mm, int(image.viewpoint), index,
+                            sampleOptions())};
+  const SampleImage& sampled = one.images[0];
+  ForestDepth depth{full.data(), w, h, trainingSamples().fx, trainingSamples().fy, {}};
+  if (forest.forearm_frame) {
+    ASSERT_TRUE(sampled.has_forearm);
+    depth.frame = sampled.forearm;
+    ASSERT_FALSE(depth.frame.identity());
+  }
+  const int classes = forest.classes();
+  std::int64_t correct = 0;
+  for (const SamplePixel& p : sampled.pixels(forest.layer)) {
+    float probs[kPartClasses];
+    classifyPixel(forest, depth, p.x, p.y, probs);
+    correct += std::max_element(probs, probs + classes) - probs == p.cls ? 1 : 0;
+  }
+  const SampleAccuracy accuracy = evaluateOnSamples(forest, one, 2);
+  EXPECT_EQ(accuracy.pixels, std::int64_t(sampled.pixels(forest.layer).size()));
+  EXPECT_EQ(accuracy.correct, correct);
+}
+
 TEST(ForestTraining, EvaluationAgreesWithClassifyPixel) {
   auto generator = TrainingImageGenerator::create(smallSet());
   ASSERT_TRUE(generator.ok());
@@ -361,21 +390,7 @@ TEST(ForestTraining, EvaluationAgreesWithClassifyPixel) {
   o.max_depth = 8;
   auto forest = trainForest(trainingSamples(), ForestLayer::kHandArm, kAnyViewpoint, o);
   ASSERT_TRUE(forest.ok());
-  const int w = image.frame.width(), h = image.frame.height();
-  const std::vector<float> full = foregroundMm(image);
-  const ForestDepth depth{full.data(), w, h, trainingSamples().fx, trainingSamples().fy, {}};
-  TrainingSamples one = trainingSamples();
-  one.images = {sampleImage(image.frame.depthData(), image.labels.data(), w, h,
-                            image.frame.depth_scale_mm, int(image.viewpoint), 3, sampleOptions())};
-  std::int64_t correct = 0;
-  for (const SamplePixel& p : one.images[0].hand_arm) {
-    float probs[kHandArmClasses];
-    classifyPixel(*forest, depth, p.x, p.y, probs);
-    correct += std::max_element(probs, probs + kHandArmClasses) - probs == p.cls ? 1 : 0;
-  }
-  const SampleAccuracy accuracy = evaluateOnSamples(*forest, one, 2);
-  EXPECT_EQ(accuracy.pixels, std::int64_t(one.images[0].hand_arm.size()));
-  EXPECT_EQ(accuracy.correct, correct);
+  expectEvaluationAgrees(*forest, image, 3);
 }
 
 // The forearm's frame (forest_frame.h): canonical up goes from the arm's centroid to the hand's.
@@ -464,24 +479,7 @@ TEST(ForestTraining, AForearmFrameForestEvaluatesInItsImagesFrame) {
   ASSERT_TRUE(hand_arm.ok());
   EXPECT_FALSE(hand_arm->forearm_frame);
 
-  const int w = image.frame.width(), h = image.frame.height();
-  const std::vector<float> full = foregroundMm(image);
-  TrainingSamples one = trainingSamples();
-  one.images = {sampleImage(image.frame.depthData(), image.labels.data(), w, h,
-                            image.frame.depth_scale_mm, int(image.viewpoint), 5, sampleOptions())};
-  ASSERT_TRUE(one.images[0].has_forearm);
-  ForestDepth depth{full.data(), w, h, trainingSamples().fx, trainingSamples().fy, {}};
-  depth.frame = one.images[0].forearm;
-  ASSERT_FALSE(depth.frame.identity());
-  std::int64_t correct = 0;
-  for (const SamplePixel& p : one.images[0].parts) {
-    float probs[kPartClasses];
-    classifyPixel(*forest, depth, p.x, p.y, probs);
-    correct += std::max_element(probs, probs + kPartClasses) - probs == p.cls ? 1 : 0;
-  }
-  const SampleAccuracy accuracy = evaluateOnSamples(*forest, one, 2);
-  EXPECT_EQ(accuracy.pixels, std::int64_t(one.images[0].parts.size()));
-  EXPECT_EQ(accuracy.correct, correct);
+  expectEvaluationAgrees(*forest, image, 5);
 }
 
 TEST(ForestTraining, ThresholdBinsAreUpperBounds) {
