@@ -79,7 +79,7 @@ struct HOTRACK_EXPORT TrackerOptions {
   /// and scale (scale in [0.3, 3], default 1).
   HandSide hand_side = HandSide::kRight;
   double hand_scale = 1.0;
-  InputOptions input;            ///< depth cut, object colours, quadtree (§3, §5)
+  InputOptions input;            ///< depth cut, table plane, object colours, quadtree
   VisibilityOptions visibility;  ///< the occlusion map of f_i and f̂_i (§5, §7)
   EnergyWeights weights;         ///< w_p, w_t, w_s, w_c, w_o (§7)
   /// r_max, precision, β, normalisation: trackerEnergyDefaults().

@@ -72,8 +72,8 @@ std::string checkTree(const DecisionTree& t, int classes) {
     const std::int32_t c = t.child[i];
     if (c >= 0) {
       if (std::size_t(c) <= i || std::size_t(c) + 1 >= n) {
-        err << "node " << i << " has children " << c << ", " << std::int64_t(c) + 1 << " outside (" << i
-            << ", " << n << ")";
+        err << "node " << i << " has children " << c << ", " << std::int64_t(c) + 1 << " outside ("
+            << i << ", " << n << ")";
         return err.str();
       }
       if (!std::isfinite(t.ux[i]) || !std::isfinite(t.uy[i]) || !std::isfinite(t.vx[i]) ||

@@ -54,9 +54,9 @@ struct DecisionTree {
 /// How a forest was made, kept in its file so that it can be reproduced.
 struct ForestProvenance {
   std::uint64_t seed = 0;
-  std::int64_t images = 0;         ///< training images used, all trees together
-  std::int64_t samples = 0;        ///< training pixels used, all trees together
-  std::string training_set;        ///< e.g. "synth training --count 3000 --seed 7"
+  std::int64_t images = 0;   ///< training images used, all trees together
+  std::int64_t samples = 0;  ///< training pixels used, all trees together
+  std::string training_set;  ///< e.g. "synth training --count 3000 --seed 7"
 };
 
 /// A forest of one layer (and viewpoint): the mean of its trees' leaf distributions.
@@ -130,8 +130,10 @@ inline float splitFeature(const DecisionTree& tree, int node, const ForestDepth&
                           int y, float d) {
   const ProbeScales k = probeScales(depth.fx, depth.fy, d, depth.frame);
   const auto i = static_cast<std::size_t>(node);
-  const float a = depth.read(probeX(x, k, tree.ux[i], tree.uy[i]), probeY(y, k, tree.ux[i], tree.uy[i]));
-  const float b = depth.read(probeX(x, k, tree.vx[i], tree.vy[i]), probeY(y, k, tree.vx[i], tree.vy[i]));
+  const float a =
+      depth.read(probeX(x, k, tree.ux[i], tree.uy[i]), probeY(y, k, tree.ux[i], tree.uy[i]));
+  const float b =
+      depth.read(probeX(x, k, tree.vx[i], tree.vy[i]), probeY(y, k, tree.vx[i], tree.vy[i]));
   return a - b;
 }
 

@@ -290,7 +290,8 @@ std::int64_t Traverse(const std::int64_t* nodes, const std::int32_t* roots, int 
       node[g] = hn::Load(di, lanes.node + at);
       x[g] = hn::Load(df, lanes.x + at), y[g] = hn::Load(df, lanes.y + at);
       xx[g] = hn::Load(df, lanes.xx + at), yy[g] = hn::Load(df, lanes.yy + at);
-      if constexpr (kTurned) xy[g] = hn::Load(df, lanes.xy + at), yx[g] = hn::Load(df, lanes.yx + at);
+      if constexpr (kTurned)
+        xy[g] = hn::Load(df, lanes.xy + at), yx[g] = hn::Load(df, lanes.yx + at);
     }
     // Steps until `wanted` lanes that are not parked stand on a leaf. A lane that reaches its
     // leaf visits it (classifyPixel counts it: its fields are 0, its probes read the pixel,

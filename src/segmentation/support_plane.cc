@@ -44,13 +44,11 @@ Status SupportPlaneOptions::validate() const {
   if (!(min_area_fraction >= 0 && min_area_fraction <= 1))
     return internal::fieldError("plane.min_area_fraction", min_area_fraction, "must be 0 to 1");
   if (!(min_inlier_fraction >= 0 && min_inlier_fraction <= 1))
-    return internal::fieldError("plane.min_inlier_fraction", min_inlier_fraction,
-                                "must be 0 to 1");
+    return internal::fieldError("plane.min_inlier_fraction", min_inlier_fraction, "must be 0 to 1");
   if (!(min_front_fraction >= 0 && min_front_fraction <= 1))
     return internal::fieldError("plane.min_front_fraction", min_front_fraction, "must be 0 to 1");
   if (!(max_behind_fraction >= 0 && max_behind_fraction <= 1))
-    return internal::fieldError("plane.max_behind_fraction", max_behind_fraction,
-                                "must be 0 to 1");
+    return internal::fieldError("plane.max_behind_fraction", max_behind_fraction, "must be 0 to 1");
   return internal::checkIntRange("plane.iterations", iterations, 1, 10000);
 }
 
@@ -148,8 +146,8 @@ Status SegmentedFrame::compute(const RgbdFrameView& frame, const DepthRangeOptio
     }
   }
   const double min_front = plane_options.min_front_fraction * double(w) * double(h);
-  if (on < min_area || on < plane_options.min_inlier_fraction * hand_pixels_ ||
-      front < min_front || behind > plane_options.max_behind_fraction * front)
+  if (on < min_area || on < plane_options.min_inlier_fraction * hand_pixels_ || front < min_front ||
+      behind > plane_options.max_behind_fraction * front)
     return Status();
 
   // Remove it, and shrink the region of interest to what is left.

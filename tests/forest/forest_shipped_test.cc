@@ -115,8 +115,10 @@ TEST(ShippedForests, AHandTurnedAQuarterInTheImageGetsTheSameParts) {
   RecordProperty("agreement", std::to_string(agree));
   EXPECT_GT(agree, 0.9) << "parts agree on " << agree << " of the hand pixels";
   EXPECT_NEAR(acc, acc_turned, 0.03) << "accuracy " << acc << ", turned " << acc_turned;
-  std::printf("turned a quarter: parts agree on %.1f%% of hand pixels; accuracy %.1f%%, turned "
-              "%.1f%%\n", 100 * agree, 100 * acc, 100 * acc_turned);
+  std::printf(
+      "turned a quarter: parts agree on %.1f%% of hand pixels; accuracy %.1f%%, turned "
+      "%.1f%%\n",
+      100 * agree, 100 * acc, 100 * acc_turned);
 }
 
 // A left hand is a right hand mirrored: the mirrored image classified for a left hand gives the

@@ -59,8 +59,8 @@ Removal removeFrom(double table_probability, int images) {
     int outside = 0;
     for (int y = 0; y < image.frame.height(); ++y) {
       for (int x = 0; x < image.frame.width(); ++x) {
-        const bool in = x >= cut.roi().x && x < cut.roi().x + cut.roi().width &&
-                        y >= cut.roi().y && y < cut.roi().y + cut.roi().height;
+        const bool in = x >= cut.roi().x && x < cut.roi().x + cut.roi().width && y >= cut.roi().y &&
+                        y < cut.roi().y + cut.roi().height;
         outside += !in && cut.handDepthMm()[std::size_t(y) * image.frame.width() + x] > 0;
       }
     }
@@ -78,9 +78,11 @@ TEST(SupportPlane, TablesUnderTheHandAreRemovedAndTheHandIsKept) {
   // forearm, rendered as a cylinder, may lie on it.
   EXPECT_LT(double(r.hand_removed) / r.hand, 0.01) << r.hand_removed << " of " << r.hand;
   EXPECT_LT(double(r.arm_removed) / r.arm, 0.05) << r.arm_removed << " of " << r.arm;
-  std::printf("tables: plane found in %d of 24 images; removed %.1f%% of table, %.2f%% of hand, "
-              "%.2f%% of arm pixels\n", r.images_with_plane, 100.0 * r.table_removed / r.table,
-              100.0 * r.hand_removed / r.hand, 100.0 * r.arm_removed / r.arm);
+  std::printf(
+      "tables: plane found in %d of 24 images; removed %.1f%% of table, %.2f%% of hand, "
+      "%.2f%% of arm pixels\n",
+      r.images_with_plane, 100.0 * r.table_removed / r.table, 100.0 * r.hand_removed / r.hand,
+      100.0 * r.arm_removed / r.arm);
 }
 
 TEST(SupportPlane, WithoutATableTheHandIsKept) {
@@ -90,9 +92,10 @@ TEST(SupportPlane, WithoutATableTheHandIsKept) {
   ASSERT_GT(r.hand, 20000);
   EXPECT_LT(double(r.hand_removed) / r.hand, 0.005) << r.hand_removed << " of " << r.hand;
   EXPECT_LT(double(r.arm_removed) / r.arm, 0.005) << r.arm_removed << " of " << r.arm;
-  std::printf("no tables: plane found in %d of 24 images; removed %.2f%% of hand, %.2f%% of arm "
-              "pixels\n", r.images_with_plane, 100.0 * r.hand_removed / r.hand,
-              100.0 * r.arm_removed / r.arm);
+  std::printf(
+      "no tables: plane found in %d of 24 images; removed %.2f%% of hand, %.2f%% of arm "
+      "pixels\n",
+      r.images_with_plane, 100.0 * r.hand_removed / r.hand, 100.0 * r.arm_removed / r.arm);
 }
 
 TEST(SupportPlane, OffByDefaultAndTheSameFrameGivesTheSamePlane) {
