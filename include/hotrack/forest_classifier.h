@@ -2,7 +2,10 @@
 // per-pixel random forests over depth-difference features (Shotton et al. 2011). Layer one
 // separates hand, arm and background; layer two splits the hand into palm and the five fingers
 // with one forest per viewpoint (front, back, thumb side, little-finger side), chosen from the
-// hand's rotation in the previous frame.
+// hand's rotation in the previous frame. The part forests read their features in the forearm's
+// frame: turned by the image direction from layer one's arm to its hand (when the arm does not
+// show: from the foreground on the image's border, else the previous rotation's hand axis, else
+// the last frame's direction), so that a hand at any roll in the image looks the same to them.
 //
 // The trained forests ship with the library (models/forest/ in the source tree, installed to
 // <prefix>/share/hotrack/forest): hand_arm.htf, parts_front.htf, parts_back.htf,
