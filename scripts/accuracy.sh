@@ -14,7 +14,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 hotrack=${HOTRACK:-"${BUILD_DIR:-$root/build}/bin/hotrack"}
 out=${1:-"$root/out/accuracy"}
 frames=${FRAMES:-0}
-configs=${CONFIGS:-"full forest no-viewpoint forest-keep-plane data-only no-semantic no-occlusion no-contact no-object-turns no-temporal align-only label-only raw-eq5 lbfgs from-truth"}
+configs=${CONFIGS:-"full forest no-viewpoint forest-keep-plane forest-lbfgs data-only no-semantic no-occlusion no-contact no-object-turns no-temporal align-only label-only raw-eq5 lbfgs from-truth"}
 
 flags_of() {
   case "$1" in
@@ -22,6 +22,7 @@ flags_of() {
     forest) echo "--labels forest" ;;  # the shipped forests instead of the true labels
     no-viewpoint) echo "--labels forest --no-viewpoint-selection" ;;  # parts_any.htf always
     forest-keep-plane) echo "--labels forest --keep-plane" ;;  # the table stays in the forests' input
+    forest-lbfgs) echo "--labels forest --optimizer lbfgs" ;;  # the forests with L-BFGS
     data-only) echo "--data-only" ;;
     no-semantic) echo "--no-semantic" ;;
     no-occlusion) echo "--no-occlusion" ;;
