@@ -271,13 +271,15 @@ Status ForestClassifier::classify(const PartClassifierInput& input, PartHistogra
   s.hand_xs.clear();
   s.hand_ys.clear();
   s.hand_index.clear();
+  // The arm's and hand's centroids, and (border) the same hand with the foreground on the
+  // image's border standing for the arm.
   internal::ForearmCentroids centroids, border;
   for (int i = 0; i < n; ++i) {
     const float* p = &s.layer1[std::size_t(i) * internal::kHandArmClasses];
     // Layer one's arg-max, as training's labels: the frame is the same estimate.
     const bool arm = p[1] > p[0] && p[1] >= p[2], hand = p[2] > p[0] && p[2] > p[1];
     if (arm) centroids.addArm(s.xs[i], s.ys[i], 1.0);
-    if (hand) centroids.addHand(s.xs[i], s.ys[i], 1.0), border.addHand(s.xs[i], s.ys[i], 1.0);
+    if (hand) centroids.addHand(s.xs[i], s.ys[i], 1.0);
     const bool on_border =
         s.xs[i] == 0 || s.ys[i] == 0 || s.xs[i] == width - 1 || s.ys[i] == height - 1;
     if ((arm || hand) && on_border) border.addArm(s.xs[i], s.ys[i], 1.0);
@@ -292,6 +294,8 @@ Status ForestClassifier::classify(const PartClassifierInput& input, PartHistogra
       b[std::size_t(PartLabel::kBackground)] += p[2];  // too unlikely to split into parts
     }
   }
+  border.hand_w = centroids.hand_w, border.hand_x = centroids.hand_x;
+  border.hand_y = centroids.hand_y;
   s.forearm = s.forearmFrame(centroids, border, input, centre);
   const int m = static_cast<int>(s.hand_xs.size());
   if (m == 0) return Status();

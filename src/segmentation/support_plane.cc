@@ -150,7 +150,9 @@ Status SegmentedFrame::compute(const RgbdFrameView& frame, const DepthRangeOptio
       behind > plane_options.max_behind_fraction * front)
     return Status();
 
-  // Remove it, and shrink the region of interest to what is left.
+  // Remove it, and shrink the region of interest to what is left. The test is repeated rather
+  // than remembered in scratch_mask_: the next frame's object morphology reads that buffer, and
+  // marks left in it changed the tracker's results.
   int x_min = w, x_max = -1, y_min = h, y_max = -1;
   for (int y = roi.y; y < roi.y + roi.height; ++y) {
     float* row = hand_depth_.data() + std::size_t(y) * w;
