@@ -14,7 +14,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 hotrack=${HOTRACK:-"${BUILD_DIR:-$root/build}/bin/hotrack"}
 out=${1:-"$root/out/accuracy"}
 frames=${FRAMES:-0}
-configs=${CONFIGS:-"full forest no-viewpoint forest-keep-plane forest-lbfgs data-only no-semantic no-occlusion no-contact no-object-turns no-temporal align-only label-only raw-eq5 lbfgs from-truth"}
+configs=${CONFIGS:-"full forest no-viewpoint forest-keep-plane forest-gd data-only no-semantic no-occlusion no-contact no-object-turns no-temporal align-only label-only raw-eq5 gd from-truth"}
 
 flags_of() {
   case "$1" in
@@ -22,7 +22,7 @@ flags_of() {
     forest) echo "--labels forest" ;;  # the shipped forests instead of the true labels
     no-viewpoint) echo "--labels forest --no-viewpoint-selection" ;;  # parts_any.htf always
     forest-keep-plane) echo "--labels forest --keep-plane" ;;  # the table stays in the forests' input
-    forest-lbfgs) echo "--labels forest --optimizer lbfgs" ;;  # the forests with L-BFGS
+    forest-gd) echo "--labels forest --optimizer gd" ;;  # the forests with the paper's gradient descent
     data-only) echo "--data-only" ;;
     no-semantic) echo "--no-semantic" ;;
     no-occlusion) echo "--no-occlusion" ;;
@@ -32,7 +32,7 @@ flags_of() {
     raw-eq5) echo "--raw-alignment" ;;  # E_a as Eq. 5 is written: mm³, β = 1
     align-only) echo "--proposals align" ;;
     label-only) echo "--proposals label" ;;
-    lbfgs) echo "--optimizer lbfgs" ;;
+    gd) echo "--optimizer gd" ;;  # the paper's gradient descent instead of L-BFGS
     from-truth) echo "--init-from-groundtruth" ;;  # tracking alone, without initialisation
     truth-every-frame) echo "--truth-every-frame" ;;  # analysis: one frame from its truth, no drift
     *) echo "accuracy: unknown configuration $1" >&2; exit 2 ;;
@@ -75,6 +75,17 @@ done
 echo
 echo "== ablation (all frames of the six sequences; goal: combined <= 10 mm, >= 98 % under 30 mm) =="
 cat "$summary"
+if [ -f "$out/full.json" ] && [ -f "$out/forest.json" ]; then
+  # Issue 8's goal: the forests' combined error within 2 mm of the oracle's, same tracker.
+  /usr/bin/python3 - "$out/full.json" "$out/forest.json" <<'PY'
+import json, sys
+oracle = json.load(open(sys.argv[1]))["combined_mm"]
+forest = json.load(open(sys.argv[2]))["combined_mm"]
+gap = forest - oracle
+print(f"forests against oracle labels: {forest:.1f} against {oracle:.1f} mm, {gap:+.1f} mm "
+      f"(goal <= 2 mm): {'met' if gap <= 2.0 else 'NOT met'}")
+PY
+fi
 if [ "${CHECK_GOAL:-0}" = 1 ] && [ -f "$out/full.json" ]; then
   /usr/bin/python3 - "$out/full.json" <<'PY'
 import json, sys

@@ -69,6 +69,18 @@ inline EnergyOptions trackerEnergyDefaults() {
   return o;
 }
 
+/// The optimiser options the tracker starts from: L-BFGS (not the paper's gradient descent)
+/// with the same budget of 10 evaluations per proposal. Chosen by measurement on the generated
+/// sequences (docs/accuracy.md), automatically initialised, on two noise seeds: with the
+/// forests' labels the combined error falls from 18.9 to 16.2 and from 19.0 to 16.0 mm, and
+/// it comes within 2 mm of the error with the true labels (14.3 and 14.4 mm), which gradient
+/// descent does not (3.3 and 4.5 mm behind). Set kind = kGradientDescent for the paper's.
+inline OptimizerOptions trackerOptimizerDefaults() {
+  OptimizerOptions o;
+  o.kind = OptimizerKind::kLbfgs;
+  return o;
+}
+
 /// Which part classifier Tracker::create makes.
 enum class PartClassifierChoice { kForest, kNone };
 
@@ -85,7 +97,9 @@ struct HOTRACK_EXPORT TrackerOptions {
   /// r_max, precision, β, normalisation: trackerEnergyDefaults().
   EnergyOptions energy = trackerEnergyDefaults();
   TouchOptions touch;            ///< δ_R of the contact set (§7)
-  OptimizerOptions optimizer;    ///< per proposal; default 10 gradient-descent iterations (§6)
+  /// Per proposal (and, with init's iteration counts, the initialisation's): default
+  /// trackerOptimizerDefaults(), 10 L-BFGS evaluations.
+  OptimizerOptions optimizer = trackerOptimizerDefaults();
   InitOptions init;
   ProposalMode proposals = ProposalMode::kBoth;
   /// λ of Eq. (2): the label proposal wins when E_val(X1) < λ E_val(X0); >= 1 favours it;

@@ -38,7 +38,7 @@ struct TrackCliOptions {
   std::string video;
   int frames = 0;
   std::string proposals = "both";
-  std::string optimizer = "gd";
+  std::string optimizer = "lbfgs";
   int iterations = 10;
   int threads = 2;
   double self_overlap_weight = -1;
@@ -414,7 +414,7 @@ Command addTrackCommand(CLI::App& app) {
       ->check(CLI::Range(0, 100000000));
   sub->add_option("--proposals", o->proposals, "both, align (E_align only), label (E_label only)")
       ->capture_default_str();
-  sub->add_option("--optimizer", o->optimizer, "gd (gradient descent, §6) or lbfgs")
+  sub->add_option("--optimizer", o->optimizer, "lbfgs (the default, L-BFGS) or gd (the paper's gradient descent, §6)")
       ->capture_default_str();
   sub->add_option("--iterations", o->iterations, "Optimiser iterations per proposal")
       ->capture_default_str();

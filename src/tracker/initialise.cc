@@ -300,7 +300,8 @@ Status initialiseScene(const InitOptions& options, InitWorkspace& ws,
   return Status();
 }
 
-Status turnObjectIfBetter(InitWorkspace& ws, double margin, ScenePose* pose, bool* turned) {
+Status turnObjectIfBetter(InitWorkspace& ws, double margin, const RigidPose& start,
+                          ScenePose* pose, bool* turned) {
   *turned = false;
   if (ws.object_model == nullptr || ws.object_model->empty() || ws.object_data == nullptr ||
       ws.object_data->empty() || ws.object_model->shape().shape == ObjectShape::kSphere) {
@@ -309,32 +310,35 @@ Status turnObjectIfBetter(InitWorkspace& ws, double margin, ScenePose* pose, boo
   double best = 0;
   HOTRACK_RETURN_IF_ERROR(evaluateHypothesis(ws, pose, nullptr, &best));
   if (!std::isfinite(best)) return Status();
-  const double start = best;
-  const Eigen::Matrix3d r0 = pose->object.rotation;
-  const Eigen::Vector3d view = pose->object.translation.normalized();
-  const double extent0 = halfExtentAlong(ws.object_model->shape(), r0, view);
+  const double own = best;
+  const ObjectShapeSpec& shape = ws.object_model->shape();
   ScenePose candidate = *pose;
   RigidPose best_object = pose->object;
-  for (int axis = 0; axis < 3; ++axis) {
-    for (double sign : {1.0, -1.0}) {
-      const Eigen::Matrix3d r =
-          r0 * Eigen::AngleAxisd(sign * 1.5707963267948966, Eigen::Vector3d::Unit(axis))
-                   .toRotationMatrix();
-      // The centre stays behind the visible surface: moved along the view by the change of
-      // the object's extent toward the camera.
-      candidate.object.rotation = r;
-      candidate.object.translation =
-          pose->object.translation +
-          (halfExtentAlong(ws.object_model->shape(), r, view) - extent0) * view;
-      double val = 0;
-      HOTRACK_RETURN_IF_ERROR(evaluateHypothesis(ws, &candidate, nullptr, &val));
-      if (std::isfinite(val) && val < best) {
-        best = val;
-        best_object = candidate.object;
+  const RigidPose optimised = pose->object;
+  for (const RigidPose* from : {&optimised, &start}) {
+    const Eigen::Matrix3d r0 = from->rotation;
+    const Eigen::Vector3d view = from->translation.normalized();
+    const double extent0 = halfExtentAlong(shape, r0, view);
+    for (int axis = 0; axis < 3; ++axis) {
+      for (double sign : {1.0, -1.0}) {
+        const Eigen::Matrix3d r =
+            r0 * Eigen::AngleAxisd(sign * 1.5707963267948966, Eigen::Vector3d::Unit(axis))
+                     .toRotationMatrix();
+        // The centre stays behind the visible surface: moved along the view by the change of
+        // the object's extent toward the camera.
+        candidate.object.rotation = r;
+        candidate.object.translation =
+            from->translation + (halfExtentAlong(shape, r, view) - extent0) * view;
+        double val = 0;
+        HOTRACK_RETURN_IF_ERROR(evaluateHypothesis(ws, &candidate, nullptr, &val));
+        if (std::isfinite(val) && val < best) {
+          best = val;
+          best_object = candidate.object;
+        }
       }
     }
   }
-  if (best < start - margin * std::abs(start)) {
+  if (best < own - margin * std::abs(own)) {
     pose->object = best_object;
     *turned = true;
   }

@@ -374,8 +374,31 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
   ScenePose& best = proposals[chosen]->pose;
   result->object_turned = false;
   if (has_object && options.object_turns) {
-    HOTRACK_RETURN_IF_ERROR(internal::turnObjectIfBetter(ws, options.object_turn_margin, &best,
-                                                         &result->object_turned));
+    HOTRACK_RETURN_IF_ERROR(internal::turnObjectIfBetter(ws, options.object_turn_margin, previous.object,
+                                                         &best, &result->object_turned));
+    if (result->object_turned) {
+      // The turn lands the box on its right face but only roughly (its centre is moved along
+      // the view by a guess); the chosen proposal's optimiser settles it this frame rather
+      // than the next, whose start would otherwise be the rough pose. The visibility is the
+      // turned box's: the last pose's hides the faces now in view. The touches are made anew:
+      // the old ones name Gaussians of the faces the turn moved away. E_t's prediction for the
+      // object is the turned box at rest, not the turn continued or undone.
+      HOTRACK_RETURN_IF_ERROR(internal::computeVisibility(ws, best));
+      touches.clear();
+      HOTRACK_RETURN_IF_ERROR(touches.update(hand_model, kinematics, object_gaussians.data(),
+                                             object_count, options.touch));
+      inputs.touches = touches.constraints().data();
+      inputs.touch_count = static_cast<int>(touches.constraints().size());
+      result->touches = inputs.touch_count;
+      inputs.previous.object.rotation = best.object.rotation;
+      inputs.before_previous.object = inputs.previous.object;
+      Proposal& p = *proposals[chosen];
+      HOTRACK_RETURN_IF_ERROR(p.optimizer->minimize(*p.objective, inputs, &p.pose, &p.report)
+                                  .withContext("proposal " + std::to_string(chosen)));
+      fillEnergies(p);
+      HOTRACK_RETURN_IF_ERROR(p.status.withContext("proposal " + std::to_string(chosen)));
+      result->proposals[std::size_t(chosen)] = p.energies;
+    }
   }
   result->ms.optimise = msSince(t);
 
@@ -392,6 +415,7 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
     poor_frames = 0;
   }
   before_previous = previous;
+  if (result->object_turned) before_previous.object = best.object;  // no turning velocity
   previous = best;
   result->status = status;
   fillResult(best, result);
