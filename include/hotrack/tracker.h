@@ -69,6 +69,18 @@ inline EnergyOptions trackerEnergyDefaults() {
   return o;
 }
 
+/// The energy weights the tracker starts from: EnergyWeights with w_s = 10⁻⁷ instead of the
+/// paper's 3·10⁻⁷. The paper's weights are relative to an E_a in mm³; the tracker divides E_a
+/// by ∫M_d² (trackerEnergyDefaults), which leaves E_s three times too strong against it. Chosen
+/// by measurement (docs/accuracy.md): on the generated sequences, automatically initialised,
+/// on two noise seeds, the combined error falls from 14.3 and 14.4 mm to 12.1 and 12.0 (oracle
+/// labels) and from 16.2 and 16.0 to 13.2 and 13.1 (the forests); 10⁻⁶ loses the hand.
+inline EnergyWeights trackerWeightDefaults() {
+  EnergyWeights w;
+  w.semantic = 1e-7;
+  return w;
+}
+
 /// The optimiser options the tracker starts from: L-BFGS (not the paper's gradient descent)
 /// with the same budget of 10 evaluations per proposal. Chosen by measurement on the generated
 /// sequences (docs/accuracy.md), automatically initialised, on two noise seeds: with the
@@ -93,7 +105,7 @@ struct HOTRACK_EXPORT TrackerOptions {
   double hand_scale = 1.0;
   InputOptions input;            ///< depth cut, table plane, object colours, quadtree
   VisibilityOptions visibility;  ///< the occlusion map of f_i and f̂_i (§5, §7)
-  EnergyWeights weights;         ///< w_p, w_t, w_s, w_c, w_o (§7)
+  EnergyWeights weights = trackerWeightDefaults();  ///< w_p, w_t, w_s, w_c, w_o (§7)
   /// r_max, precision, β, normalisation: trackerEnergyDefaults().
   EnergyOptions energy = trackerEnergyDefaults();
   TouchOptions touch;            ///< δ_R of the contact set (§7)

@@ -52,6 +52,7 @@ struct TrackCliOptions {
   bool quiet = false;
   bool init_from_truth = false;
   bool truth_every_frame = false;
+  std::string hand_model;
   bool raw_alignment = false;
   std::vector<std::string> weights;
 };
@@ -224,6 +225,12 @@ int run(const TrackCliOptions& o) {
   if (!status.ok()) return fail(status);
   auto tracker = hotrack::Tracker::create(options);
   if (!tracker) return fail(tracker.status());
+  if (!o.hand_model.empty()) {
+    auto model = hotrack::HandModel::load(o.hand_model);
+    if (!model) return fail(model.status().withContext("--hand-model"));
+    status = (*tracker)->setHandModel(*model);
+    if (!status.ok()) return fail(status.withContext("--hand-model"));
+  }
   hotrack::ObjectModel object;
   if (info.object.shape != hotrack::ObjectShape::kNone) {
     auto model = hotrack::ObjectModel::fromShape(info.object);
@@ -437,6 +444,9 @@ Command addTrackCommand(CLI::App& app) {
   sub->add_flag("--keep-plane", o->keep_plane,
                 "Do not remove a supporting plane (a table) after the depth cut");
   sub->add_flag("--data-only", o->data_only, "Ablation: E_a alone, one proposal");
+  sub->add_option("--hand-model", o->hand_model,
+                  "Track with this hand model file (YAML, hotrack/hand_model.h) instead of the "
+                  "default hand of the sequence's side and scale");
   sub->add_flag("--quiet", o->quiet, "No progress bar");
   sub->add_flag("--init-from-groundtruth", o->init_from_truth,
                 "Ablation: start from the ground-truth pose of the first frame (the synthetic "
