@@ -168,6 +168,7 @@ TEST(TrackCommand, AblationFlagsRun) {
       "--no-occlusion --no-contact --no-temporal --self-overlap-weight 1",
       "--optimizer lbfgs --iterations 5 --labels none",
       "--init-from-groundtruth",
+      "--optimizer gd --hand-model " + quoted(sequence() + "/hand_model.yaml"),
   };
   for (const std::string& flags : flag_sets) {
     SCOPED_TRACE(flags);
@@ -198,8 +199,16 @@ TEST(TrackCommand, BadArgumentsExitOneNamingThem) {
   };
   const std::string seq = quoted(sequence());
   const std::string dest = " --out " + quoted(out.path()) + " --quiet";
+  {
+    std::ofstream corrupt(scratch.file("corrupt_hand.yaml"));
+    corrupt << "%YAML:1.0\n---\nformat_version: 1\nside: sideways\n";
+  }
   const std::vector<Case> cases = {
       {"track " + quoted(out.file("no-such-sequence")) + dest, "no-such-sequence"},
+      {"track " + seq + dest + " --hand-model " + quoted(scratch.file("missing.yaml")),
+       "missing.yaml"},
+      {"track " + seq + dest + " --hand-model " + quoted(scratch.file("corrupt_hand.yaml")),
+       "--hand-model"},
       {"track " + seq + dest + " --proposals sometimes", "--proposals sometimes"},
       {"track " + seq + dest + " --threads 3", "--threads 3"},
       {"track " + seq + dest + " --labels bogus", "--labels bogus"},
