@@ -26,10 +26,11 @@
 //                           once per configuration: the accuracy does not depend on how many
 //                           iterations the timing ran.
 // BM_TrackInit/<sequence>: a frame with automatic initialisation (reset() before each frame,
-// outside the timing), two threads, gradient descent; counters initialise_ms, total_ms (medians)
+// outside the timing), two threads, L-BFGS; counters initialise_ms, total_ms (medians)
 // and the errors of the initialised frames (those the timing ran over).
 //
-// After the run the binary prints `track-median-ms: X`, X = total_ms of BM_Track/Rotate/2/gd
+// After the run the binary prints `track-median-ms: X`, X = total_ms of BM_Track/Rotate/2/lbfgs
+// (the tracker's defaults)
 // (one line for scripts to read).
 #include <benchmark/benchmark.h>
 #include <stdlib.h>
@@ -58,7 +59,7 @@ using namespace hotrack;
 
 constexpr int kFrames = 60;
 constexpr BenchmarkSequence kSequences[] = {BenchmarkSequence::kRotate, BenchmarkSequence::kGrasp1};
-constexpr const char* kGoalName = "BM_Track/Rotate/2/gd";
+constexpr const char* kGoalName = "BM_Track/Rotate/2/lbfgs";
 
 // ---- The frames, generated once ----
 
@@ -148,7 +149,7 @@ const SequenceData& sequence(BenchmarkSequence kind) {
 struct Config {
   BenchmarkSequence kind = BenchmarkSequence::kRotate;
   bool two_threads = true;
-  OptimizerKind optimizer = OptimizerKind::kGradientDescent;
+  OptimizerKind optimizer = OptimizerKind::kLbfgs;  // the tracker's default
   bool oracle = false;  // the sequence's labels instead of the shipped forests
   bool object_turns = true;  // TrackerOptions::object_turns
 };
@@ -309,7 +310,7 @@ void BM_Track(benchmark::State& state, Config config) {
 void BM_TrackInit(benchmark::State& state, BenchmarkSequence kind) {
   const SequenceData& data = sequence(kind);
   if (!data.status.ok()) return state.SkipWithError(data.status.toString().c_str());
-  auto tracker = makeTracker(data, Config{kind, true, OptimizerKind::kGradientDescent});
+  auto tracker = makeTracker(data, Config{kind, true, OptimizerKind::kLbfgs});
   if (!tracker) return state.SkipWithError(tracker.status().toString().c_str());
 
   std::vector<double> init_ms, total_ms;
@@ -357,13 +358,13 @@ void registerAll() {
       }
     }
     // The oracle's labels instead of the forests: what the classifier costs and changes.
-    const Config oracle{kind, true, OptimizerKind::kGradientDescent, true};
+    const Config oracle{kind, true, OptimizerKind::kLbfgs, true};
     benchmark::RegisterBenchmark(("BM_Track/" + configKey(oracle)).c_str(), BM_Track, oracle)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime()
         ->MeasureProcessCPUTime();
     // Without the object's quarter-turn check: what it costs per frame.
-    const Config no_turns{kind, true, OptimizerKind::kGradientDescent, false, false};
+    const Config no_turns{kind, true, OptimizerKind::kLbfgs, false, false};
     benchmark::RegisterBenchmark(("BM_Track/" + configKey(no_turns)).c_str(), BM_Track, no_turns)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime()

@@ -300,6 +300,12 @@ Status initialiseScene(const InitOptions& options, InitWorkspace& ws,
   return Status();
 }
 
+namespace {
+// 15°: a frame's own turn at 30 fps is a few degrees; an optimiser that walked the box off a
+// wrong face moved it by tens.
+constexpr double kStartTurnsAboveRad = 0.2618;
+}  // namespace
+
 Status turnObjectIfBetter(InitWorkspace& ws, double margin, const RigidPose& start,
                           ScenePose* pose, bool* turned) {
   *turned = false;
@@ -315,7 +321,14 @@ Status turnObjectIfBetter(InitWorkspace& ws, double margin, const RigidPose& sta
   ScenePose candidate = *pose;
   RigidPose best_object = pose->object;
   const RigidPose optimised = pose->object;
-  for (const RigidPose* from : {&optimised, &start}) {
+  // The start's turns only when the optimiser turned the box far from it: otherwise they are
+  // near copies of the optimised pose's, and each candidate costs a visibility pass.
+  const double turned_rad =
+      Eigen::AngleAxisd(optimised.rotation * start.rotation.transpose()).angle();
+  const int froms = turned_rad > kStartTurnsAboveRad ? 2 : 1;
+  const RigidPose* from_poses[2] = {&optimised, &start};
+  for (int k = 0; k < froms; ++k) {
+    const RigidPose* from = from_poses[k];
     const Eigen::Matrix3d r0 = from->rotation;
     const Eigen::Vector3d view = from->translation.normalized();
     const double extent0 = halfExtentAlong(shape, r0, view);

@@ -50,9 +50,10 @@ Status initialiseScene(const InitOptions& options, InitWorkspace& ws,
 /// behind the visible surface; keeps the turn whose E_val (visibility at each candidate) is
 /// lowest, when it beats the pose's own by more than margin·|E_val|. A box tracked onto its
 /// wrong face is a local minimum that gradient steps do not leave. Spheres are skipped.
-/// The turns are tried from `pose` and from `start` (the pose the optimiser began at): an
-/// optimiser that takes long steps (L-BFGS) can walk the box from one wrong face to a pose
-/// between faces, from which no quarter turn reaches the right one.
+/// The turns are tried from `pose` and, when the optimiser turned the box by more than 15° from
+/// it, from `start` (the pose the optimiser began at): an optimiser that takes long steps
+/// (L-BFGS) can walk the box from one wrong face to a pose between faces, from which no quarter
+/// turn reaches the right one.
 Status turnObjectIfBetter(InitWorkspace& ws, double margin, const RigidPose& start,
                           ScenePose* pose, bool* turned);
 
