@@ -9,6 +9,8 @@
 #   bash scripts/accuracy.sh [OUT_DIR]          # default out/accuracy
 #   FRAMES=60 bash scripts/accuracy.sh          # the first 60 frames of each sequence only
 #   CONFIGS="full no-semantic" bash scripts/accuracy.sh
+#   EXTRA_FLAGS="--labels forest" CONFIGS="full no-semantic" bash scripts/accuracy.sh OUT
+#                                               # flags added to every configuration's run
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 hotrack=${HOTRACK:-"${BUILD_DIR:-$root/build}/bin/hotrack"}
@@ -54,7 +56,7 @@ for config in $configs; do
   for s in "${sequences[@]}"; do
     # shellcheck disable=SC2086
     "$hotrack" track "$out/sequences/$s" --out "$out/$config/$s" --quiet \
-      --overlay-every "$overlay" $flags > /dev/null
+      --overlay-every "$overlay" $flags ${EXTRA_FLAGS:-} > /dev/null
   done
   echo "== $config =="
   "$hotrack" eval "$out/sequences" "$out/$config" --json "$out/$config.json" \

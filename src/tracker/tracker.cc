@@ -374,15 +374,16 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
   ScenePose& best = proposals[chosen]->pose;
   result->object_turned = false;
   if (has_object && options.object_turns) {
-    HOTRACK_RETURN_IF_ERROR(internal::turnObjectIfBetter(ws, options.object_turn_margin, previous.object,
-                                                         &best, &result->object_turned));
+    HOTRACK_RETURN_IF_ERROR(internal::turnObjectIfBetter(
+        ws, options.object_turn_margin, previous.object, &best, &result->object_turned));
     if (result->object_turned) {
       // The turn lands the box on its right face but only roughly (its centre is moved along
       // the view by a guess); the chosen proposal's optimiser settles it this frame rather
       // than the next, whose start would otherwise be the rough pose. The visibility is the
       // turned box's: the last pose's hides the faces now in view. The touches are made anew:
-      // the old ones name Gaussians of the faces the turn moved away. E_t's prediction for the
-      // object is the turned box at rest, not the turn continued or undone.
+      // the old ones name Gaussians of the faces the turn moved away. E_t predicts the object
+      // at rest in its turned orientation (where it was: the turn's shift of the centre is a
+      // guess), not the turn continued or undone.
       HOTRACK_RETURN_IF_ERROR(internal::computeVisibility(ws, best));
       touches.clear();
       HOTRACK_RETURN_IF_ERROR(touches.update(hand_model, kinematics, object_gaussians.data(),

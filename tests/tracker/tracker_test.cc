@@ -292,7 +292,9 @@ TEST(TrackerObject, AQuarterTurnedBoxIsTurnedBack) {
                   axis, *e->corners_mm, r.object_turned);
       EXPECT_EQ(r.object_turned, turns) << axis;
       if (turns) {
-        EXPECT_LT(*e->corners_mm, 20.0) << axis;
+        // Turned and settled the same frame (with its touches and visibility made anew): the
+        // turn alone leaves it 10–40 mm off.
+        EXPECT_LT(*e->corners_mm, 10.0) << axis;
       } else {
         EXPECT_GT(*e->corners_mm, 40.0) << axis;
       }
