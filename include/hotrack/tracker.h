@@ -83,10 +83,11 @@ inline EnergyWeights trackerWeightDefaults() {
 
 /// The optimiser options the tracker starts from: L-BFGS (not the paper's gradient descent)
 /// with the same budget of 10 evaluations per proposal. Chosen by measurement on the generated
-/// sequences (docs/accuracy.md), automatically initialised, on two noise seeds: with the
-/// forests' labels the combined error falls from 18.9 to 16.2 and from 19.0 to 16.0 mm, and
-/// it comes within 2 mm of the error with the true labels (14.3 and 14.4 mm), which gradient
-/// descent does not (3.3 and 4.5 mm behind). Set kind = kGradientDescent for the paper's.
+/// sequences (docs/accuracy.md), automatically initialised, on two noise seeds, at the
+/// paper's w_s: with the forests' labels the combined error falls from 18.9 to 16.2 and from
+/// 19.0 to 16.0 mm, and it comes within 2 mm of the error with the true labels (14.3 and 14.4
+/// mm), which gradient descent does not (3.3 and 4.5 mm behind). Set kind = kGradientDescent
+/// for the paper's (and weights.semantic = 3e-7, the best w_s for it).
 inline OptimizerOptions trackerOptimizerDefaults() {
   OptimizerOptions o;
   o.kind = OptimizerKind::kLbfgs;
@@ -105,7 +106,9 @@ struct HOTRACK_EXPORT TrackerOptions {
   double hand_scale = 1.0;
   InputOptions input;            ///< depth cut, table plane, object colours, quadtree
   VisibilityOptions visibility;  ///< the occlusion map of f_i and f̂_i (§5, §7)
-  EnergyWeights weights = trackerWeightDefaults();  ///< w_p, w_t, w_s, w_c, w_o (§7)
+  /// w_p, w_t, w_s, w_c, w_o (§7), w_f, w_fh: trackerWeightDefaults() (w_s 10⁻⁷, the rest
+  /// EnergyWeights' defaults).
+  EnergyWeights weights = trackerWeightDefaults();
   /// r_max, precision, β, normalisation: trackerEnergyDefaults().
   EnergyOptions energy = trackerEnergyDefaults();
   TouchOptions touch;            ///< δ_R of the contact set (§7)
