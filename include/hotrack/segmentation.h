@@ -185,6 +185,8 @@ class HOTRACK_EXPORT SegmentedFrame {
  private:
   void resize(int width, int height);
   void clearRoi();
+  // roi_ = the box [x_min, x_max] × [y_min, y_max] grown by margin_px, clipped to the image.
+  void setRoiAround(int x_min, int x_max, int y_min, int y_max, int margin_px);
 
   int width_ = 0;
   int height_ = 0;

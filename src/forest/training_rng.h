@@ -5,14 +5,9 @@
 
 #include <cstdint>
 
-namespace hotrack::internal {
+#include "core/splitmix64.h"
 
-/// One step of SplitMix64's output function: a good 64-bit mix of `z`.
-inline std::uint64_t mix64(std::uint64_t z) {
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
+namespace hotrack::internal {
 
 /// A seed for the stream named by (seed, a, b): e.g. (seed, tree, node).
 inline std::uint64_t streamSeed(std::uint64_t seed, std::uint64_t a, std::uint64_t b = 0) {
@@ -22,15 +17,15 @@ inline std::uint64_t streamSeed(std::uint64_t seed, std::uint64_t a, std::uint64
 
 class TrainingRng {
  public:
-  explicit TrainingRng(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() { return mix64(state_ += 0x9E3779B97F4A7C15ull); }
+  explicit TrainingRng(std::uint64_t seed) : bits_(seed) {}
+  std::uint64_t next() { return bits_.next(); }
   /// Uniform in [0, 1), 53 bits.
   double uniform() { return static_cast<double>(next() >> 11) * (1.0 / 9007199254740992.0); }
   /// Uniform in 0 … n−1 (n >= 1, below 2^32): the high word times n, bias below 2^-32·n.
   std::uint64_t below(std::uint64_t n) { return ((next() >> 32) * n) >> 32; }
 
  private:
-  std::uint64_t state_;
+  SplitMix64 bits_;
 };
 
 }  // namespace hotrack::internal

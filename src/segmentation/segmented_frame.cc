@@ -66,6 +66,13 @@ void SegmentedFrame::resize(int width, int height) {
   roi_ = PixelRect{};
 }
 
+void SegmentedFrame::setRoiAround(int x_min, int x_max, int y_min, int y_max, int margin_px) {
+  roi_.x = std::max(0, x_min - margin_px);
+  roi_.y = std::max(0, y_min - margin_px);
+  roi_.width = std::min(width_, x_max + margin_px + 1) - roi_.x;
+  roi_.height = std::min(height_, y_max + margin_px + 1) - roi_.y;
+}
+
 void SegmentedFrame::clearRoi() {
   for (int y = roi_.y; y < roi_.y + roi_.height; ++y) {
     const std::size_t begin = std::size_t(y) * width_ + roi_.x;
@@ -118,11 +125,7 @@ Status SegmentedFrame::compute(const RgbdFrameView& frame, const DepthRangeOptio
     y_max = y;
   }
   if (x_max < 0) return Status();  // no reading in range: not an error at this stage
-  const int m = depth_options.roi_margin_px;
-  roi_.x = std::max(0, x_min - m);
-  roi_.y = std::max(0, y_min - m);
-  roi_.width = std::min(w, x_max + m + 1) - roi_.x;
-  roi_.height = std::min(h, y_max + m + 1) - roi_.y;
+  setRoiAround(x_min, x_max, y_min, y_max, depth_options.roi_margin_px);
 
   // A local copy: the loops below write through uint8_t pointers, which could alias a member
   // and would stop the compiler from vectorising them.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "core/splitmix64.h"
 #include "hotrack/segmentation.h"
 #include "segmentation/option_check.h"
 
@@ -23,18 +24,6 @@ struct InversePlane {
 // |d − d_plane| < tol with d = 1/w, d_plane = 1/p (p > 0), without the divisions:
 // |p − w| < tol · w · p.
 bool onPlane(double w, double p, double tol) { return p > 0 && std::abs(p - w) < tol * w * p; }
-
-// Deterministic draws (SplitMix64): the same frame always gives the same plane.
-struct Draws {
-  std::uint64_t state = 0x9E3779B97F4A7C15ull;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  std::size_t below(std::size_t n) { return static_cast<std::size_t>(next() % n); }
-};
 
 }  // namespace
 
@@ -94,13 +83,15 @@ Status SegmentedFrame::compute(const RgbdFrameView& frame, const DepthRangeOptio
   };
 
   // RANSAC: planes through three grid points that span a triangle of at least 8 px² · step².
-  Draws draws;
+  // Deterministic draws: the same frame always gives the same plane.
+  internal::SplitMix64 draws(0x9E3779B97F4A7C15ull);
+  auto drawn = [&] { return pts + 3 * static_cast<std::size_t>(draws.next() % n); };
   InversePlane best;
   std::size_t best_count = 0;
   for (int it = 0; it < plane_options.iterations; ++it) {
-    const float* p0 = pts + 3 * draws.below(n);
-    const float* p1 = pts + 3 * draws.below(n);
-    const float* p2 = pts + 3 * draws.below(n);
+    const float* p0 = drawn();
+    const float* p1 = drawn();
+    const float* p2 = drawn();
     Eigen::Matrix3d m;
     m << p0[0], p0[1], 1, p1[0], p1[1], 1, p2[0], p2[1], 1;
     const double det = m.determinant();
@@ -171,11 +162,7 @@ Status SegmentedFrame::compute(const RgbdFrameView& frame, const DepthRangeOptio
     roi_ = PixelRect{};
     return Status();
   }
-  const int m = depth_options.roi_margin_px;
-  roi_.x = std::max(0, x_min - m);
-  roi_.y = std::max(0, y_min - m);
-  roi_.width = std::min(w, x_max + m + 1) - roi_.x;
-  roi_.height = std::min(h, y_max + m + 1) - roi_.y;
+  setRoiAround(x_min, x_max, y_min, y_max, depth_options.roi_margin_px);
   return Status();
 }
 

@@ -90,6 +90,8 @@ struct Tracker::Impl {
   Status trackFrame(const RgbdFrameView& frame, TrackResult* result);
   void runProposal(int k);
   void fillInitWorkspace(internal::InitWorkspace* ws, double self_overlap);
+  Status visibilityAndTouchesAt(internal::InitWorkspace& ws, const ScenePose& pose);
+  void useTouches(TrackResult* result);
   void fillEnergies(Proposal& p);
   void fillResult(const ScenePose& pose, TrackResult* result);
 };
@@ -163,6 +165,20 @@ Status userTermError(const CombinedEnergy& energy) {
 }
 
 }  // namespace
+
+// Visibility f_i, f̂_i and the touch set at `pose` (§5, §7).
+Status Tracker::Impl::visibilityAndTouchesAt(internal::InitWorkspace& ws, const ScenePose& pose) {
+  HOTRACK_RETURN_IF_ERROR(internal::computeVisibility(ws, pose));
+  return touches.update(hand_model, kinematics, object_gaussians.data(),
+                        static_cast<int>(object_gaussians.size()), options.touch);
+}
+
+// The energies' inputs and the result take the touch set as it is now.
+void Tracker::Impl::useTouches(TrackResult* result) {
+  inputs.touches = touches.constraints().data();
+  inputs.touch_count = static_cast<int>(touches.constraints().size());
+  result->touches = inputs.touch_count;
+}
 
 void Tracker::Impl::runProposal(int k) {
   Proposal& p = *proposals[k];
@@ -316,10 +332,7 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
 
   // 5: visibility f_i, f̂_i and the touch set at the last pose (§5, §7).
   t = Clock::now();
-  HOTRACK_RETURN_IF_ERROR(internal::computeVisibility(ws, previous));
-  const int object_count = static_cast<int>(object_gaussians.size());
-  HOTRACK_RETURN_IF_ERROR(touches.update(hand_model, kinematics, object_gaussians.data(),
-                                         object_count, options.touch));
+  HOTRACK_RETURN_IF_ERROR(visibilityAndTouchesAt(ws, previous));
   inputs = EnergyInputs();
   inputs.hand_model = &hand_model;
   inputs.object_model = has_object ? &object_model : nullptr;
@@ -330,8 +343,7 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
   inputs.occlusion_weights = visibility.occlusionWeights().data();
   inputs.previous = previous;
   inputs.before_previous = before_previous;
-  inputs.touches = touches.constraints().data();
-  inputs.touch_count = static_cast<int>(touches.constraints().size());
+  useTouches(result);
   inputs.data_self_overlap = self_overlap;
   if ((has_object && options.weights.silhouette > 0) || options.weights.hand_silhouette > 0) {
     const float* hand_mm = input.segmented().handDepthMm();
@@ -342,7 +354,6 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
     inputs.silhouette_distance_px = silhouette.data();
     inputs.silhouette_camera = camera;
   }
-  result->touches = inputs.touch_count;
   result->ms.visibility = msSince(t);
 
   // 6: the proposals, concurrently, and the selection of Eq. (2).
@@ -384,13 +395,9 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
       // the old ones name Gaussians of the faces the turn moved away. E_t predicts the object
       // at rest in its turned orientation (where it was: the turn's shift of the centre is a
       // guess), not the turn continued or undone.
-      HOTRACK_RETURN_IF_ERROR(internal::computeVisibility(ws, best));
       touches.clear();
-      HOTRACK_RETURN_IF_ERROR(touches.update(hand_model, kinematics, object_gaussians.data(),
-                                             object_count, options.touch));
-      inputs.touches = touches.constraints().data();
-      inputs.touch_count = static_cast<int>(touches.constraints().size());
-      result->touches = inputs.touch_count;
+      HOTRACK_RETURN_IF_ERROR(visibilityAndTouchesAt(ws, best));
+      useTouches(result);
       inputs.previous.object.rotation = best.object.rotation;
       inputs.before_previous.object = inputs.previous.object;
       Proposal& p = *proposals[chosen];
