@@ -162,11 +162,24 @@ struct HOTRACK_EXPORT EnergyOptions {
   /// tracker uses a smaller β (TrackerOptions). β = 1/w_d is the same as giving every data
   /// Gaussian the weight w_d instead of 1 (up to a constant factor).
   double self_overlap_weight = 1.0;
+  /// β for the object's model–model part alone; [0, 1], or −1 (default) for
+  /// self_overlap_weight. The hand's articulation needs a stronger self-repulsion (its
+  /// Gaussians crowd onto the data) than the rigid object, whose part is a constant per frame
+  /// and only weighs it against the hand.
+  double object_self_overlap_weight = -1.0;
   /// Divide E_a by the data's self-overlap ∫M_d² (EnergyInputs::data_self_overlap, when > 0),
   /// making it dimensionless: 0 at a perfect fit, about 1 when model and data do not overlap.
   /// The paper's weights (w_p 0.1, …) are relative to an E_a whose scale it does not state;
   /// in mm³ they make the priors vanish beside E_a (≈ 10⁵). Default false (Eq. 5 as written).
   bool normalise_alignment = false;
+  /// τ of E_d's soft minimum over the hand Gaussians (DataCoverageTerm), mm; (0, 100],
+  /// default 2. Smaller follows the nearest Gaussian more sharply (and its jumps from one
+  /// Gaussian to the next).
+  double coverage_softness_mm = 2.0;
+  /// c of E_d's Geman–McClure loss, mm; (0, 1000], default 15: a data Gaussian farther than
+  /// about c outside every hand Gaussian costs at most c² (a stray arm or object pixel in the
+  /// hand's data must not drag the hand).
+  double coverage_outlier_mm = 15.0;
   /// ok, or an error naming the field ("energy.semantic_cutoff_mm = 0: must be > 0").
   Status validate() const;
 };
@@ -320,6 +333,27 @@ class HOTRACK_EXPORT HandSilhouetteTerm final : public EnergyTerm {
   double kappa_;
 };
 
+/// E_d (not in the paper): every hand data Gaussian should lie within σ of some hand model
+/// Gaussian. Per data Gaussian j, g_ij = |d_j − μ_i| − σ_i and its soft minimum over the 30
+/// hand Gaussians s_j = −τ log Σ_i exp(−g_ij/τ); then
+///   E_d = (1/N) Σ_j ρ(max(0, s_j)),  ρ(s) = c² s² / (s² + c²),  mm²,
+/// N the number of hand data Gaussians, τ and c from EnergyOptions (coverage_softness_mm,
+/// coverage_outlier_mm). E_a rewards the model for the data it overlaps but charges nothing for
+/// the data it leaves unexplained: seen from its side, the hand that rolls its palm toward the
+/// camera brings more Gaussians into view and lowers E_a while fingers' data go uncovered
+/// (docs/accuracy.md). E_d is that missing data-to-model direction. Every hand Gaussian counts,
+/// visible or not; the object's data are not read.
+class HOTRACK_EXPORT DataCoverageTerm final : public EnergyTerm {
+ public:
+  explicit DataCoverageTerm(const EnergyOptions& options = {});
+  const char* name() const override { return "coverage"; }
+  double accumulate(const internal::PosedScene& scene, double weight,
+                    internal::SceneGradient* gradient) override;
+
+ private:
+  double tau_, c2_;
+};
+
 /// The weights of Eq. (3)–(4) and §6, the paper's values as defaults. Each must be finite and
 /// >= 0; 0 leaves a term out.
 struct HOTRACK_EXPORT EnergyWeights {
@@ -334,6 +368,9 @@ struct HOTRACK_EXPORT EnergyWeights {
   /// w_fh of the hand's silhouette term (HandSilhouetteTerm, not in the paper), mm⁻²; default
   /// 0 (off) until measured (docs/accuracy.md).
   double hand_silhouette = 0.0;
+  /// w_d of the data-coverage term (DataCoverageTerm, not in the paper), mm⁻²; default 0
+  /// (off; the tracker's default is 0.015, trackerWeightDefaults).
+  double coverage = 0.0;
   /// ok, or an error naming the field ("weights.semantic = -1: must be finite and >= 0").
   Status validate() const;
 };

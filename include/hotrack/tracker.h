@@ -59,12 +59,17 @@ struct HOTRACK_EXPORT InitOptions {
 };
 
 /// The energy options the tracker starts from: EnergyOptions with E_a normalised by ∫M_d²
-/// and β = 0.3. Both are departures from Eq. 5 as written, chosen by measurement on the
-/// generated sequences (docs/accuracy.md): on their first 60 frames, automatically
-/// initialised, the combined error falls from 53 mm (Eq. 5 as written) to 20 mm.
+/// and β = 0.7 for the hand's model–model part, 0.3 for the object's. All are departures from
+/// Eq. 5 as written, chosen by measurement on the generated sequences (docs/accuracy.md): on
+/// their first 60 frames, automatically initialised, the combined error falls from 53 mm
+/// (Eq. 5 as written) to 20 mm with the normalisation and β = 0.3 for both; over all frames,
+/// with the data-coverage term (trackerWeightDefaults), the hand's β = 0.7 instead of 0.3
+/// takes it from 10.5 and 10.6 mm to 9.2 and 9.4 on two noise seeds (oracle labels). The
+/// object keeps 0.3: with one β of 0.5 for both, the object's error grows from 8 to 15 mm.
 inline EnergyOptions trackerEnergyDefaults() {
   EnergyOptions o;
-  o.self_overlap_weight = 0.3;
+  o.self_overlap_weight = 0.7;
+  o.object_self_overlap_weight = 0.3;
   o.normalise_alignment = true;
   return o;
 }
@@ -75,9 +80,16 @@ inline EnergyOptions trackerEnergyDefaults() {
 /// by measurement (docs/accuracy.md): on the generated sequences, automatically initialised,
 /// on two noise seeds, the combined error falls from 14.3 and 14.4 mm to 12.1 and 12.0 (oracle
 /// labels) and from 16.2 and 16.0 to 13.2 and 13.1 (the forests); 10⁻⁶ loses the hand.
+///
+/// And w_d = 0.015 mm⁻² for the data-coverage term E_d (DataCoverageTerm, not in the paper;
+/// τ = 2 mm, c = 15 mm): with β = 0.3 the combined error falls from 12.2 and 11.9 mm to 10.5
+/// and 10.6 (oracle labels) and from 13.2 and 13.1 to 10.8 and 11.6 (the forests); with the
+/// hand's β = 0.7 (trackerEnergyDefaults) to 9.2 and 9.4, and 10.8 and 10.4 (docs/accuracy.md,
+/// 2026-12-24).
 inline EnergyWeights trackerWeightDefaults() {
   EnergyWeights w;
   w.semantic = 1e-7;
+  w.coverage = 0.015;
   return w;
 }
 
@@ -169,6 +181,7 @@ struct ProposalEnergies {
   double alignment = 0, semantic = 0, joint_limits = 0, temporal = 0, contact = 0, occlusion = 0;
   double silhouette = 0;       ///< E_f (SilhouetteTerm), unweighted like the others
   double hand_silhouette = 0;  ///< E_fh (HandSilhouetteTerm)
+  double coverage = 0;         ///< E_d (DataCoverageTerm)
   int evaluations = 0;  ///< energy evaluations the optimiser made
 };
 

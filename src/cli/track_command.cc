@@ -42,6 +42,7 @@ struct TrackCliOptions {
   int iterations = 10;
   int threads = 2;
   double self_overlap_weight = -1;
+  double object_self_overlap_weight = -1;
   bool no_semantic = false;
   bool no_occlusion = false;
   bool no_contact = false;
@@ -69,14 +70,14 @@ int fail(const std::string& message) {
 
 const char* const kEnergyNames[] = {"align",    "label",   "val",       "alignment",
                                     "semantic", "joint_limits", "temporal", "contact",
-                                    "occlusion", "silhouette", "hand_silhouette"};
+                                    "occlusion", "silhouette", "hand_silhouette", "coverage"};
 const char* const kStageNames[] = {"segment",  "classify", "mixture", "visibility",
                                    "optimise", "initialise", "total"};
 
 double energyValue(const hotrack::ProposalEnergies& e, int i) {
   const double values[] = {e.align,      e.label,        e.val,      e.alignment,
                            e.semantic,   e.joint_limits, e.temporal, e.contact,
-                           e.occlusion,  e.silhouette,   e.hand_silhouette};
+                           e.occlusion,  e.silhouette,   e.hand_silhouette, e.coverage};
   return values[i];
 }
 
@@ -168,11 +169,12 @@ hotrack::Status applyFlags(const TrackCliOptions& o, bool has_labels,
     if (key == "occlusion") target = &options->weights.occlusion;
     if (key == "silhouette") target = &options->weights.silhouette;
     if (key == "hand_silhouette") target = &options->weights.hand_silhouette;
+    if (key == "coverage") target = &options->weights.coverage;
     if (eq == std::string::npos || target == nullptr)
       return hotrack::invalidArgument("--weight " + w +
                                       ": must be NAME=VALUE with NAME limits, temporal, "
-                                      "semantic, contact, occlusion, silhouette or "
-                                      "hand_silhouette");
+                                      "semantic, contact, occlusion, silhouette, "
+                                      "hand_silhouette or coverage");
     try {
       *target = std::stod(w.substr(eq + 1));
     } catch (const std::exception&) {
@@ -180,6 +182,8 @@ hotrack::Status applyFlags(const TrackCliOptions& o, bool has_labels,
     }
   }
   if (o.self_overlap_weight >= 0) options->energy.self_overlap_weight = o.self_overlap_weight;
+  if (o.object_self_overlap_weight >= 0)
+    options->energy.object_self_overlap_weight = o.object_self_overlap_weight;
   if (o.no_semantic) options->weights.semantic = 0;
   if (o.no_occlusion) options->weights.occlusion = 0;
   if (o.no_contact) options->weights.contact = 0;
@@ -430,9 +434,12 @@ Command addTrackCommand(CLI::App& app) {
   sub->add_option("--self-overlap-weight", o->self_overlap_weight,
                   "β of E_a's model–model part, [0, 1]; default: the tracker's")
       ->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--object-self-overlap-weight", o->object_self_overlap_weight,
+                  "β of the object's model–model part alone, [0, 1]; default: the tracker's")
+      ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--weight", o->weights,
                   "Set an energy weight, NAME=VALUE (limits, temporal, semantic, contact, "
-                  "occlusion, silhouette, hand_silhouette); repeatable");
+                  "occlusion, silhouette, hand_silhouette, coverage); repeatable");
   sub->add_flag("--raw-alignment", o->raw_alignment,
                 "Ablation: E_a exactly as Eq. 5 (not normalised, β = 1) with the paper's weights");
   sub->add_flag("--no-semantic", o->no_semantic, "Ablation: w_s = 0");

@@ -36,6 +36,7 @@ Expected<std::unique_ptr<CombinedEnergy>> CombinedEnergy::create(EnergyKind kind
   }
   // Both proposals, not E_val: the selection compares data fits (§6).
   if (kind != EnergyKind::kVal) {
+    add(std::make_unique<DataCoverageTerm>(options), weights.coverage);
     add(std::make_unique<SilhouetteTerm>(), weights.silhouette);
     add(std::make_unique<HandSilhouetteTerm>(), weights.hand_silhouette);
   }

@@ -134,6 +134,17 @@ Status EnergyOptions::validate() const {
     return fieldError("energy.self_overlap_weight", self_overlap_weight,
                                               "must be in [0, 1]");
   }
+  if (!(object_self_overlap_weight == -1.0 ||
+        (object_self_overlap_weight >= 0.0 && object_self_overlap_weight <= 1.0))) {
+    return fieldError("energy.object_self_overlap_weight", object_self_overlap_weight,
+                      "must be -1 (as self_overlap_weight) or in [0, 1]");
+  }
+  if (!(coverage_softness_mm > 0.0 && coverage_softness_mm <= 100.0)) {
+    return fieldError("energy.coverage_softness_mm", coverage_softness_mm, "must be in (0, 100]");
+  }
+  if (!(coverage_outlier_mm > 0.0 && coverage_outlier_mm <= 1000.0)) {
+    return fieldError("energy.coverage_outlier_mm", coverage_outlier_mm, "must be in (0, 1000]");
+  }
   if (precision != EnergyPrecision::kFast && precision != EnergyPrecision::kReference) {
     return invalidArgument("energy.precision: unknown value");
   }
@@ -147,7 +158,8 @@ Status EnergyWeights::validate() const {
                                                    {"weights.contact", contact},
                                                    {"weights.occlusion", occlusion},
                                                    {"weights.silhouette", silhouette},
-                                                   {"weights.hand_silhouette", hand_silhouette}};
+                                                   {"weights.hand_silhouette", hand_silhouette},
+                                                   {"weights.coverage", coverage}};
   for (const auto& [name, value] : fields) {
     if (!(std::isfinite(value) && value >= 0)) {
       return fieldError(name, value, "must be finite and >= 0");

@@ -76,6 +76,10 @@ double AlignmentTerm::accumulate(const PosedScene& scene, double weight,
   const double scale = options_.normalise_alignment && data_overlap > 0 ? 1.0 / data_overlap : 1.0;
   weight *= scale;
   const double beta = options_.self_overlap_weight;
+  const double beta_object = options_.object_self_overlap_weight >= 0
+                                 ? options_.object_self_overlap_weight
+                                 : beta;
+  double weighted_model = 0;  // Σ over the kinds of β_kind · model part
   Parts parts;
   parts.data = data_overlap;
   for (int kind = 0; kind < 2; ++kind) {
@@ -92,11 +96,15 @@ double AlignmentTerm::accumulate(const PosedScene& scene, double weight,
     if (hand) {
       // Model–model: Σ_ij w_i w_j O_ij; each pair counts twice in ∂/∂μ_k, hence 2 w_k.
       overlap(options_.precision, model, model, row_value_.data(), grad);
-      parts.model += weightedSum(model, row_value_);
+      const double self = weightedSum(model, row_value_);
+      parts.model += self;
+      weighted_model += beta * self;
       if (grad) addRowGradients(model, grad, model.weight, 2.0 * beta * weight, mean_of);
     } else {
       // Rigid: the object's model–model part has no gradient and changes only with f_i.
-      parts.model += objectSelfOverlap(scene);
+      const double self = objectSelfOverlap(scene);
+      parts.model += self;
+      weighted_model += beta_object * self;
     }
     if (data.count == 0) continue;
     // Data–model: −2 Σ_ij w_i O_ij (data weights 1).
@@ -105,7 +113,7 @@ double AlignmentTerm::accumulate(const PosedScene& scene, double weight,
     if (grad) addRowGradients(model, grad, model.weight, -2.0 * weight, mean_of);
   }
   parts_ = parts;
-  return scale * (parts.data + beta * parts.model - 2.0 * parts.cross);
+  return scale * (parts.data + weighted_model - 2.0 * parts.cross);
 }
 
 double AlignmentTerm::objectSelfOverlap(const PosedScene& scene) {

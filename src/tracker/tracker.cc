@@ -40,6 +40,7 @@ struct Proposal {
   OcclusionTerm occlusion;
   SilhouetteTerm silhouette;
   HandSilhouetteTerm hand_silhouette;
+  DataCoverageTerm coverage;
   ScenePose pose;
   OptimizerReport report;
   ProposalEnergies energies;
@@ -54,7 +55,8 @@ struct Proposal {
   };
   std::vector<UserTerm> user_terms;
 
-  explicit Proposal(const EnergyOptions& options) : alignment(options), semantic(options) {}
+  explicit Proposal(const EnergyOptions& options)
+      : alignment(options), semantic(options), coverage(options) {}
 };
 
 }  // namespace
@@ -111,7 +113,12 @@ Status Tracker::Impl::build() {
     HOTRACK_RETURN_IF_ERROR(optimizer.status());
     proposals[k]->optimizer = std::move(optimizer).value();
   }
-  auto search = CombinedEnergy::create(EnergyKind::kLabel, options.weights, options.energy);
+  // The initialiser's brief searches leave E_d out: with it they picked an upside-down hand
+  // on one of the six generated sequences (docs/accuracy.md, 2026-12-24); the frames after
+  // the initialisation then use it.
+  EnergyWeights search_weights = options.weights;
+  search_weights.coverage = 0;
+  auto search = CombinedEnergy::create(EnergyKind::kLabel, search_weights, options.energy);
   HOTRACK_RETURN_IF_ERROR(search.status());
   init_search = std::move(search).value();
   auto val = CombinedEnergy::create(EnergyKind::kVal, options.weights, options.energy);
@@ -213,10 +220,13 @@ void Tracker::Impl::fillEnergies(Proposal& p) {
   e.occlusion = value(p.occlusion);
   e.silhouette = value(p.silhouette);
   e.hand_silhouette = value(p.hand_silhouette);
-  const double silhouettes = w.silhouette * e.silhouette + w.hand_silhouette * e.hand_silhouette;
+  e.coverage = w.coverage > 0 ? value(p.coverage) : 0.0;
+  // The terms of both proposals' objectives and not of E_val (CombinedEnergy::create).
+  const double shared = w.silhouette * e.silhouette + w.hand_silhouette * e.hand_silhouette +
+                        w.coverage * e.coverage;
   e.align = e.alignment + w.limits * e.joint_limits + w.temporal * e.temporal +
-            w.contact * e.contact + w.occlusion * e.occlusion + silhouettes;
-  e.label = e.alignment + w.semantic * e.semantic + w.limits * e.joint_limits + silhouettes;
+            w.contact * e.contact + w.occlusion * e.occlusion + shared;
+  e.label = e.alignment + w.semantic * e.semantic + w.limits * e.joint_limits + shared;
   e.val = e.alignment + w.limits * e.joint_limits;
   for (Proposal::UserTerm& u : p.user_terms) {
     auto* pose_term = dynamic_cast<PoseTerm*>(u.term.get());

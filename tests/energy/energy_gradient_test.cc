@@ -17,7 +17,8 @@
 //    (ProductionEqualsDouble);
 //  * direct: checkGradient on the library's terms themselves. The parameter priors E_p, E_t,
 //    E_c, E_o read the double pose: steps 1e-2 mm / 1e-4 rad (E_c: the defaults), tolerance
-//    1e-6 with a floor of 1e-4 of the largest component. E_a, E_s and the combined
+//    1e-6 with a floor of 1e-4 of the largest component (E_d, which reads the double means
+//    too, at 1e-5: its hinge). E_a, E_s and the combined
 //    energies, both precisions: steps 0.1 mm / 1e-3 rad (a point 100 mm from the wrist moves
 //    0.1 mm: rounding noise ~3e-4 of the gradient, truncation ~h²/6s < 1e-4 with s = σ_i² + σ_j²
 //    >= ~10 mm², and few E_s pairs cross the r_max kink within a step), a floor of 1e-2 of the
@@ -95,8 +96,9 @@ std::uint64_t stateSeed(SceneKind k, std::size_t scene, int state) {
   return 1000u * (k == SceneKind::kRendered ? 1u : 2u) + 100u * scene + std::uint64_t(state);
 }
 
-const char* const kTermNames[] = {"alignment", "semantic", "joint_limits", "temporal", "contact",
-                                  "occlusion", "align",    "label",        "val"};
+const char* const kTermNames[] = {"alignment", "semantic", "joint_limits", "temporal",
+                                  "contact",   "occlusion", "coverage",    "align",
+                                  "label",     "val"};
 
 std::unique_ptr<EnergyTerm> makeTerm(const std::string& name, EnergyPrecision precision) {
   EnergyOptions options;
@@ -107,17 +109,21 @@ std::unique_ptr<EnergyTerm> makeTerm(const std::string& name, EnergyPrecision pr
   if (name == "temporal") return std::make_unique<TemporalTerm>();
   if (name == "contact") return std::make_unique<ContactTerm>();
   if (name == "occlusion") return std::make_unique<OcclusionTerm>();
+  if (name == "coverage") return std::make_unique<DataCoverageTerm>(options);
   const EnergyKind kind = name == "align"   ? EnergyKind::kAlign
                           : name == "label" ? EnergyKind::kLabel
                                             : EnergyKind::kVal;
-  auto e = CombinedEnergy::create(kind, EnergyWeights{}, options);
+  EnergyWeights weights;
+  weights.coverage = 0.015;  // the tracker's; E_d is off by default
+  auto e = CombinedEnergy::create(kind, weights, options);
   EXPECT_TRUE(e.ok()) << e.status().toString();
   return e.ok() ? std::unique_ptr<EnergyTerm>(std::move(*e)) : nullptr;
 }
 
 // Terms whose pair loops run in the chosen precision.
 bool usesKernels(const std::string& name) {
-  return name != "joint_limits" && name != "temporal" && name != "contact" && name != "occlusion";
+  return name != "joint_limits" && name != "temporal" && name != "contact" && name != "occlusion" &&
+         name != "coverage";
 }
 
 GradientCheckOptions checkOptions(const std::string& term) {
@@ -127,12 +133,16 @@ GradientCheckOptions checkOptions(const std::string& term) {
     // smooth at the scale of 0.1 rad: steps 10× the defaults cut the rounding noise of E
     // (~1e-16 · E / h) tenfold at no truncation cost. E_c is quartic in the means and up to
     // ~1e7 mm⁴ at the perturbed states: the default steps keep its truncation < 1e-7.
-    if (term != "contact") {
+    if (term != "contact" && term != "coverage") {
       o.translation_step_mm = 1e-2;
       o.angle_step_rad = 1e-4;
     }
     o.tolerance = 1e-6;
     o.absolute_floor_fraction = 1e-4;
+    // E_d's hinge max(0, s)² has a jump in its second derivative where a data Gaussian meets
+    // the model's surface: a central difference across it errs in proportion to the step,
+    // hence the default steps and 1e-5.
+    if (term == "coverage") o.tolerance = 1e-5;
     return o;
   }
   o.translation_step_mm = 0.1;
@@ -219,7 +229,9 @@ TEST_P(GradientCheck, MatchesCentralDifferences) {
                                     << list[si]->name << " state " << k << "\n"
                                     << report->summary();
         const double scale = scaleRelativeError(*report);
-        EXPECT_LE(scale, usesKernels(c.term) ? kScaleTolerance : 1e-6)
+        EXPECT_LE(scale, usesKernels(c.term) ? kScaleTolerance
+                         : c.term == std::string("coverage") ? 1e-5
+                                                             : 1e-6)
             << c.term << " on " << list[si]->name << " state " << k << "\n"
             << report->summary();
         worst_scale = std::max(worst_scale, scale);

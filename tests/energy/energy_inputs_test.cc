@@ -329,6 +329,7 @@ TEST_F(EnergyInputsTest, CombinedValueIsTheWeightedSumOfItsTerms) {
   w.contact = 1e-6;
   w.occlusion = 2.0;
   w.hand_silhouette = 0.003;
+  w.coverage = 0.02;
   w.semantic = 1e-6;
   for (EnergyKind kind : {EnergyKind::kAlign, EnergyKind::kLabel, EnergyKind::kVal}) {
     auto e = CombinedEnergy::create(kind, w);
@@ -350,6 +351,7 @@ TEST_F(EnergyInputsTest, CombinedValueIsTheWeightedSumOfItsTerms) {
       if (name == "occlusion") alone = std::make_unique<OcclusionTerm>();
       if (name == "silhouette") alone = std::make_unique<SilhouetteTerm>();
       if (name == "hand_silhouette") alone = std::make_unique<HandSilhouetteTerm>();
+      if (name == "coverage") alone = std::make_unique<DataCoverageTerm>();
       ASSERT_NE(alone, nullptr) << name;
       double v = 0;
       std::array<double, kSceneNumParams> gi{};
