@@ -8,8 +8,10 @@
 // data Gaussian near a model Gaussian of its kind. The pairs of a term are those its kernels
 // compute: E_a pairs the hand model with itself and with the hand data, and the object model
 // with itself and with the object data, 30 (30 + N_dh) + N_o (N_o + N_do) pairs; E_s the
-// data–model part only. "pairs_per_second" counts them; the floor reports E_a's pair count, so
-// its pairs/s compare directly with E_a's.
+// data–model part only; E_d (coverage) the hand data against the 30 hand Gaussians, N_dh · 30
+// (most data lie inside some Gaussian's σ and stop after the distances; the benchmark's data,
+// ±15 mm around their Gaussians, are farther out than a tracked frame's). "pairs_per_second"
+// counts them; the floor reports E_a's pair count, so its pairs/s compare directly with E_a's.
 //
 // After the run the binary prints `energy-floor-ratio 94x600: R`, R = CPU time per iteration of
 // alignment/gradient/94x600 over exp_floor/94x600 (scripts read this line). Every E_a benchmark
@@ -211,6 +213,7 @@ enum class Term {
   kTemporal,
   kContact,
   kOcclusion,
+  kCoverage,
   kAlign,
   kLabel,
   kVal
@@ -224,6 +227,7 @@ std::unique_ptr<EnergyTerm> makeTerm(Term term) {
     case Term::kTemporal: return std::make_unique<hotrack::TemporalTerm>();
     case Term::kContact: return std::make_unique<hotrack::ContactTerm>();
     case Term::kOcclusion: return std::make_unique<hotrack::OcclusionTerm>();
+    case Term::kCoverage: return std::make_unique<hotrack::DataCoverageTerm>();
     default: break;
   }
   const hotrack::EnergyKind kind = term == Term::kAlign   ? hotrack::EnergyKind::kAlign
@@ -242,6 +246,7 @@ std::int64_t pairsOf(Term term, const Scene& s) {
     case Term::kVal: return s.alignment_pairs;
     case Term::kSemantic: return s.semantic_pairs;
     case Term::kLabel: return s.alignment_pairs + s.semantic_pairs;
+    case Term::kCoverage: return std::int64_t(s.hand_data.size()) * hotrack::kHandNumGaussians;
     default: return 0;
   }
 }
@@ -408,6 +413,7 @@ void registerAll() {
   };
   const Named pair_terms[] = {{"alignment", Term::kAlignment},
                               {"semantic", Term::kSemantic},
+                              {"coverage", Term::kCoverage},
                               {"align", Term::kAlign},
                               {"label", Term::kLabel},
                               {"val", Term::kVal}};

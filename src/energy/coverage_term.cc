@@ -28,14 +28,21 @@ double DataCoverageTerm::accumulate(const internal::PosedScene& scene, double we
   std::array<double, kHandNumGaussians> gap{}, dist{}, share{};
   for (int j = 0; j < data.count; ++j) {
     const Eigen::Vector3d d(data.x[j], data.y[j], data.z[j]);
+    // Inside some Gaussian's σ: s_j <= min_i g_ij <= 0 costs nothing. Most of a tracked
+    // frame's data are, so this is tested first, on squared distances, stopping at the first.
+    bool inside = false;
+    for (int i = 0; i < kHandNumGaussians && !inside; ++i) {
+      const IsotropicGaussian& g = hand.gaussians[std::size_t(i)];
+      dist[std::size_t(i)] = (d - g.mean).squaredNorm();
+      inside = dist[std::size_t(i)] <= g.sigma * g.sigma;
+    }
+    if (inside) continue;
     double m = HUGE_VAL;
     for (int i = 0; i < kHandNumGaussians; ++i) {
-      const IsotropicGaussian& g = hand.gaussians[std::size_t(i)];
-      dist[std::size_t(i)] = (d - g.mean).norm();
-      gap[std::size_t(i)] = dist[std::size_t(i)] - g.sigma;
+      dist[std::size_t(i)] = std::sqrt(dist[std::size_t(i)]);
+      gap[std::size_t(i)] = dist[std::size_t(i)] - hand.gaussians[std::size_t(i)].sigma;
       m = std::min(m, gap[std::size_t(i)]);
     }
-    if (m <= 0.0) continue;  // inside some Gaussian's σ: s_j <= m <= 0 costs nothing
     double sum = 0;
     for (int i = 0; i < kHandNumGaussians; ++i) {
       const double over = gap[std::size_t(i)] - m;
