@@ -157,6 +157,8 @@ hotrack::Status applyFlags(const TrackCliOptions& o, bool has_labels,
   if (o.raw_alignment) {
     options->energy.normalise_alignment = false;
     options->energy.self_overlap_weight = 1.0;
+    options->energy.object_self_overlap_weight = -1.0;  // β = 1 for the object too
+    options->weights = hotrack::EnergyWeights{};        // the paper's weights, no E_d
   }
   for (const std::string& w : o.weights) {
     const auto eq = w.find('=');
