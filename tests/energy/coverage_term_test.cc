@@ -7,12 +7,22 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include "energy/energy_test_scenes.h"
 #include "hotrack/energy.h"
 
 namespace hotrack::energy_test {
 namespace {
+
+// Hand data Gaussians (σ 2 mm, unclassified) at the given centres.
+void fillMixture(const std::vector<Eigen::Vector3d>& centres, DataMixture* out) {
+  out->clear();
+  out->reserve(int(centres.size()));
+  for (const Eigen::Vector3d& c : centres)
+    out->push(float(c.x()), float(c.y()), float(c.z()), 2.0f, kDataLabelHand, 1.0f, 0, 0, 1, 1);
+  out->finish();
+}
 
 class CoverageTest : public ::testing::Test {
  protected:
@@ -23,12 +33,8 @@ class CoverageTest : public ::testing::Test {
     HandKinematics kin;
     ASSERT_TRUE(scene_->hand_model.evaluate(scene_->truth.hand, &kin, false).ok());
     // One data Gaussian at each posed hand Gaussian's centre: everything is explained.
-    inside_.reserve(kHandNumGaussians + 1);
-    for (const IsotropicGaussian& g : kin.gaussians) {
-      inside_.push(float(g.mean.x()), float(g.mean.y()), float(g.mean.z()), 2.0f,
-                   kDataLabelHand, 1.0f, 0, 0, 1, 1);
-    }
-    inside_.finish();
+    for (const IsotropicGaussian& g : kin.gaussians) centres_.push_back(g.mean);
+    fillMixture(centres_, &inside_);
     far_ = kin.gaussians[0].mean + Eigen::Vector3d(0, 0, 2000);
   }
 
@@ -48,6 +54,7 @@ class CoverageTest : public ::testing::Test {
   }
 
   std::unique_ptr<EnergyScene> scene_;
+  std::vector<Eigen::Vector3d> centres_;
   DataMixture inside_;
   Eigen::Vector3d far_;
 };
@@ -60,16 +67,10 @@ TEST_F(CoverageTest, ZeroWhenEveryDataGaussianIsInsideTheModel) {
 }
 
 TEST_F(CoverageTest, AnOutlierCostsAtMostCSquaredOverN) {
+  std::vector<Eigen::Vector3d> centres = centres_;
+  centres.push_back(far_);
   DataMixture with_outlier;
-  with_outlier.reserve(inside_.size() + 1);
-  for (int i = 0; i < inside_.size(); ++i) {
-    const DataGaussian d = inside_.at(i);
-    with_outlier.push(float(d.gaussian.mean.x()), float(d.gaussian.mean.y()),
-                      float(d.gaussian.mean.z()), 2.0f, kDataLabelHand, 1.0f, 0, 0, 1, 1);
-  }
-  with_outlier.push(float(far_.x()), float(far_.y()), float(far_.z()), 2.0f, kDataLabelHand,
-                    1.0f, 0, 0, 1, 1);
-  with_outlier.finish();
+  fillMixture(centres, &with_outlier);
   EnergyOptions options;
   const double c = options.coverage_outlier_mm;
   const int n = with_outlier.size();
