@@ -4,7 +4,11 @@
 
 #include <opencv2/core.hpp>
 
+#include <cstdint>
+#include <vector>
+
 #include "hotrack/data_mixture.h"
+#include "hotrack/hand_region.h"
 #include "hotrack/export.h"
 #include "hotrack/segmentation.h"
 #include "hotrack/status.h"
@@ -19,6 +23,15 @@ inline namespace HOTRACK_ABI_NAMESPACE {
 HOTRACK_EXPORT Expected<cv::Mat> drawInputOverlay(const SegmentedFrame& segmented,
                                                   const DataMixture& hand,
                                                   const DataMixture& object, int scale = 2);
+
+/// A BGR picture of InputPipeline::regionClasses (width × height values of InputRegionClass):
+/// no reading black, dropped ("rest": torso, table, clutter, walls) dark grey, hand green, arm
+/// orange, object red; `region`'s centre as a cross and its box as a rectangle when found.
+/// Error when `classes` does not hold width × height values or a size is not positive.
+HOTRACK_EXPORT Expected<cv::Mat> drawInputRegions(const std::vector<std::uint8_t>& classes,
+                                                  int width, int height,
+                                                  const HandRegion& region,
+                                                  const CameraIntrinsics& camera);
 
 }  // namespace HOTRACK_ABI_NAMESPACE
 }  // namespace hotrack

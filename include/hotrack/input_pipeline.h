@@ -13,6 +13,7 @@
 #include "hotrack/data_mixture.h"
 #include "hotrack/export.h"
 #include "hotrack/frame.h"
+#include "hotrack/hand_region.h"
 #include "hotrack/segmentation.h"
 #include "hotrack/status.h"
 
@@ -25,6 +26,8 @@ struct HOTRACK_EXPORT InputOptions {
   /// SupportPlaneOptions).
   SupportPlaneOptions plane{true};
   ObjectSegmentationOptions object;
+  /// Finding the hand after the plane's removal (hotrack/hand_region.h); on by default.
+  HandRegionOptions hand_region;
   QuadtreeOptions quadtree;
 
   /// ok, or the first error of its parts (each names its field).
@@ -38,8 +41,10 @@ class HOTRACK_EXPORT InputPipeline {
   /// Segments `frame` (see SegmentedFrame::compute). The frame must have the camera's size.
   /// Clears both mixtures. Errors: invalid options, camera or frame (each naming what is
   /// wrong, e.g. "frame depth image is 320x200, expected 320x240").
+  /// Then keeps only the hand found (InputOptions::hand_region) with `hint`: the hand's size
+  /// and, while tracking, its last centre.
   Status segment(const RgbdFrameView& frame, const CameraIntrinsics& camera,
-                 const InputOptions& options);
+                 const InputOptions& options, const HandRegionHint& hint = {});
 
   /// Builds the hand and object mixtures from the last segment(). `histograms` (optional) are
   /// the classifier's per-pixel part histograms of the hand depth, of the frame's size; hand
@@ -56,11 +61,21 @@ class HOTRACK_EXPORT InputPipeline {
                  const InputOptions& options);
 
   const SegmentedFrame& segmented() const { return segmented_; }
+  /// The hand found by the last segment().
+  const HandRegion& handRegion() const { return region_; }
+  /// Per-pixel InputRegionClass values of the last frame (width × height, row-major) into `out`:
+  /// what the depth cut kept and dropped, the hand, the arm (by `histograms`, layer one, when
+  /// given) and the object. `frame` is the frame given to the last segment(). Errors: no
+  /// successful segment(), a frame or histograms of another size.
+  Status regionClasses(const RgbdFrameView& frame, const PartHistogramView* histograms,
+                       std::vector<std::uint8_t>* out) const;
   const DataMixture& handMixture() const { return hand_; }      ///< M_dh
   const DataMixture& objectMixture() const { return object_; }  ///< M_do
 
  private:
   SegmentedFrame segmented_;
+  HandRegionFinder finder_;
+  HandRegion region_;
   std::vector<float> filtered_hand_depth_;  // hand depth without background and arm pixels
   DataMixture hand_;
   DataMixture object_;

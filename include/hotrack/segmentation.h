@@ -16,6 +16,12 @@
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {
 
+struct CameraIntrinsics;
+class HandRegionFinder;
+struct HandRegion;
+struct HandRegionHint;
+struct HandRegionOptions;
+
 /// An axis-aligned pixel rectangle [x, x + width) × [y, y + height). Empty when width or height
 /// is <= 0.
 struct PixelRect {
@@ -166,6 +172,15 @@ class HOTRACK_EXPORT SegmentedFrame {
                  const ObjectSegmentationOptions& object_options,
                  const SupportPlaneOptions& plane_options);
 
+  /// After compute(): keeps only the hand that `finder` finds (hotrack/hand_region.h) among the
+  /// hand and object pixels, drops the rest (torso, table, clutter, walls) and shrinks roi() to
+  /// what is kept (with its margin). `region` receives what was found. With options.enabled
+  /// false nothing changes (region->found is then true when any pixel is kept). Errors as
+  /// HandRegionFinder::find; the outputs are then all zero.
+  Status keepHandRegion(HandRegionFinder& finder, const CameraIntrinsics& camera,
+                        const HandRegionOptions& options, const HandRegionHint& hint,
+                        HandRegion* region);
+
   int width() const { return width_; }
   int height() const { return height_; }
   /// The bounding box of the kept pixels grown by roi_margin_px and clipped to the image; empty
@@ -181,6 +196,8 @@ class HOTRACK_EXPORT SegmentedFrame {
   int objectPixelCount() const { return object_pixels_; }
   /// Pixels removed as the supporting plane (0 when none was found or removal is off).
   int planePixelCount() const { return plane_pixels_; }
+  /// Pixels dropped by keepHandRegion (0 before it or when it is off).
+  int droppedPixelCount() const { return dropped_pixels_; }
 
  private:
   void resize(int width, int height);
@@ -194,6 +211,8 @@ class HOTRACK_EXPORT SegmentedFrame {
   int hand_pixels_ = 0;
   int object_pixels_ = 0;
   int plane_pixels_ = 0;
+  int dropped_pixels_ = 0;
+  int margin_px_ = 0;  // the last compute()'s roi_margin_px
   std::vector<float> hand_depth_;
   std::vector<float> object_depth_;
   std::vector<std::uint8_t> object_mask_;

@@ -277,6 +277,8 @@ class HOTRACK_EXPORT Tracker {
   const ObjectModel& objectModel() const;
   /// The last frame's inputs, for debugging and drawing: segmentation and data mixtures.
   const InputPipeline& lastInput() const;
+  /// The last frame's part histograms (size 0 without a classifier).
+  const PartHistograms& lastPartHistograms() const;
   /// The last frame's occlusion map (at the previous pose).
   const VisibilityMap& lastVisibility() const;
 

@@ -20,6 +20,7 @@
 #include "hotrack/hotrack.h"
 #include "hotrack/tracked_table.h"
 #include "hotrack/tracker.h"
+#include "hotrack/input_overlay.h"
 #include "hotrack/tracking_overlay.h"
 
 namespace hotrack_cli {
@@ -48,6 +49,7 @@ struct TrackCliOptions {
   bool no_contact = false;
   bool no_object_turns = false;
   bool keep_plane = false;
+  bool keep_all = false;
   bool no_temporal = false;
   bool data_only = false;
   bool quiet = false;
@@ -191,6 +193,7 @@ hotrack::Status applyFlags(const TrackCliOptions& o, bool has_labels,
   if (o.no_contact) options->weights.contact = 0;
   if (o.no_object_turns) options->object_turns = false;
   if (o.keep_plane) options->input.plane.enabled = false;
+  if (o.keep_all) options->input.hand_region.enabled = false;
   if (o.no_temporal) options->weights.temporal = 0;
   if (o.data_only) {
     options->weights = hotrack::EnergyWeights{0, 0, 0, 0, 0, 0};
@@ -264,6 +267,7 @@ int run(const TrackCliOptions& o) {
   if (o.overlay_every > 0) {
     fs::create_directories(overlay_dir + "/color", ec);
     fs::create_directories(overlay_dir + "/depth", ec);
+    fs::create_directories(overlay_dir + "/input", ec);
     if (ec) return fail("cannot create " + overlay_dir + ": " + ec.message());
   }
   auto table = hotrack::TrackedTableWriter::open(o.out + "/tracked.csv", tableLayout());
@@ -274,6 +278,7 @@ int run(const TrackCliOptions& o) {
                    : (*source)->frameCount();
   Progress progress("hotrack track", total);
   cv::VideoWriter video;
+  std::vector<std::uint8_t> region_classes;
   hotrack::TrackingOverlayOptions overlay_options;
   overlay_options.scale = info.camera.width < 480 ? 2 : 1;
   const hotrack::HandModel& hand_model = (*tracker)->handModel();
@@ -353,8 +358,24 @@ int run(const TrackCliOptions& o) {
                                             &colour, &depth);
       if (!status.ok()) return fail(status.withContext("overlay of frame " + std::to_string(i)));
       if (o.overlay_every > 0 && i % o.overlay_every == 0) {
+        // What the input stage kept: the hand found, layer one's arm, the object, the rest.
+        const hotrack::PartHistograms& hist = (*tracker)->lastPartHistograms();
+        const hotrack::PartHistogramView hist_view = hist.view();
+        status = (*tracker)->lastInput().regionClasses(
+            frame.view(), hist.width() > 0 ? &hist_view : nullptr, &region_classes);
+        cv::Mat regions;
+        if (status.ok()) {
+          auto drawn = hotrack::drawInputRegions(region_classes, info.camera.width,
+                                                 info.camera.height,
+                                                 (*tracker)->lastInput().handRegion(), info.camera);
+          if (!drawn) return fail(drawn.status().withContext("input overlay of frame " +
+                                                             std::to_string(i)));
+          regions = *drawn;
+        }
         if (!cv::imwrite(overlay_dir + "/color/" + frameName(row.frame), colour) ||
-            !cv::imwrite(overlay_dir + "/depth/" + frameName(row.frame), depth)) {
+            !cv::imwrite(overlay_dir + "/depth/" + frameName(row.frame), depth) ||
+            (!regions.empty() &&
+             !cv::imwrite(overlay_dir + "/input/" + frameName(row.frame), regions))) {
           return fail("cannot write the overlay pictures in " + overlay_dir);
         }
       }
@@ -450,6 +471,8 @@ Command addTrackCommand(CLI::App& app) {
   sub->add_flag("--no-object-turns", o->no_object_turns,
                 "Ablation: no quarter-turn check of the object after the selection");
   sub->add_flag("--no-temporal", o->no_temporal, "Ablation: w_t = 0");
+  sub->add_flag("--no-hand-region", o->keep_all,
+                "Keep every pixel of the depth cut: no hand finding (the ablation without it)");
   sub->add_flag("--keep-plane", o->keep_plane,
                 "Do not remove a supporting plane (a table) after the depth cut");
   sub->add_flag("--data-only", o->data_only, "Ablation: E_a alone, one proposal");

@@ -65,5 +65,33 @@ Expected<cv::Mat> drawInputOverlay(const SegmentedFrame& segmented, const DataMi
   return image;
 }
 
+Expected<cv::Mat> drawInputRegions(const std::vector<std::uint8_t>& classes, int width,
+                                   int height, const HandRegion& region,
+                                   const CameraIntrinsics& camera) {
+  if (width <= 0 || height <= 0 || classes.size() != std::size_t(width) * std::size_t(height))
+    return invalidArgument("drawInputRegions: " + std::to_string(classes.size()) +
+                           " classes for a " + std::to_string(width) + "x" +
+                           std::to_string(height) + " image");
+  // BGR per InputRegionClass: none, rest, hand, arm, object.
+  const cv::Vec3b colors[] = {{0, 0, 0}, {70, 70, 70}, {0, 220, 0}, {0, 140, 255}, {0, 0, 255}};
+  cv::Mat out(height, width, CV_8UC3);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const std::uint8_t c = classes[std::size_t(y) * std::size_t(width) + std::size_t(x)];
+      out.at<cv::Vec3b>(y, x) = colors[std::min<int>(c, 4)];
+    }
+  }
+  if (region.found) {
+    const PixelRect& b = region.box;
+    cv::rectangle(out, cv::Rect(b.x, b.y, b.width, b.height), cv::Scalar(255, 255, 255), 1);
+    if (region.centre_mm.z() > 0 && camera.fx > 0) {
+      const Eigen::Vector2d c = camera.project(region.centre_mm);
+      cv::drawMarker(out, cv::Point(int(std::lround(c.x())), int(std::lround(c.y()))),
+                     cv::Scalar(255, 255, 255), cv::MARKER_CROSS, 12, 2);
+    }
+  }
+  return out;
+}
+
 }  // namespace HOTRACK_ABI_NAMESPACE
 }  // namespace hotrack

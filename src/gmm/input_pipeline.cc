@@ -8,22 +8,39 @@
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {
 
+namespace {
+
+// §3, first layer: is the pixel with these bins the hand's? The hand's probability is the sum
+// over its parts (layer two splits layer one's P(hand) among them): a pixel at P(hand) 0.7
+// spread over two parts is still hand.
+bool layerOneHand(const float* bins) {
+  float hand = 0.0f;
+  for (int k = int(PartLabel::kPalm); k <= int(PartLabel::kLittle); ++k) hand += bins[k];
+  return bins[int(PartLabel::kBackground)] < hand && bins[int(PartLabel::kArm)] < hand;
+}
+
+}  // namespace
+
 Status InputOptions::validate() const {
   HOTRACK_RETURN_IF_ERROR(depth.validate());
   HOTRACK_RETURN_IF_ERROR(plane.validate());
   HOTRACK_RETURN_IF_ERROR(object.validate());
+  HOTRACK_RETURN_IF_ERROR(hand_region.validate());
   return quadtree.validate();
 }
 
 Status InputPipeline::segment(const RgbdFrameView& frame, const CameraIntrinsics& camera,
-                              const InputOptions& options) {
+                              const InputOptions& options, const HandRegionHint& hint) {
   segmented_ok_ = false;
+  region_ = HandRegion();
   hand_.clear();
   object_.clear();
   HOTRACK_RETURN_IF_ERROR(options.validate());
   HOTRACK_RETURN_IF_ERROR(camera.validate());
   HOTRACK_RETURN_IF_ERROR(frame.validate(camera.width, camera.height));
   HOTRACK_RETURN_IF_ERROR(segmented_.compute(frame, options.depth, options.object, options.plane));
+  HOTRACK_RETURN_IF_ERROR(
+      segmented_.keepHandRegion(finder_, camera, options.hand_region, hint, &region_));
   camera_ = camera;
   options_.depth = options.depth;  // the object colours are not needed after segmentation
   options_.quadtree = options.quadtree;
@@ -52,13 +69,7 @@ Status InputPipeline::buildMixtures(const PartHistogramView* histograms) {
       for (int x = roi.x; x < roi.x + roi.width; ++x) {
         const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
         if (filtered_hand_depth_[i] <= 0.0f) continue;
-        const float* bins = histograms->data + i * kNumPartLabels;
-        // The hand's probability is the sum over its parts (layer two splits layer one's
-        // P(hand) among them): a pixel at P(hand) 0.7 spread over two parts is still hand.
-        float hand = 0.0f;
-        for (int k = int(PartLabel::kPalm); k <= int(PartLabel::kLittle); ++k) hand += bins[k];
-        if (bins[int(PartLabel::kBackground)] >= hand || bins[int(PartLabel::kArm)] >= hand)
-          filtered_hand_depth_[i] = 0.0f;
+        if (!layerOneHand(histograms->data + i * kNumPartLabels)) filtered_hand_depth_[i] = 0.0f;
       }
     }
     hand_depth.data = filtered_hand_depth_.data();
@@ -75,6 +86,41 @@ Status InputPipeline::buildMixtures(const PartHistogramView* histograms) {
     return notFound("no depth reading in [" + internal::numberText(options_.depth.near_mm) + ", " +
                     internal::numberText(options_.depth.far_mm) +
                     "] mm: the data mixtures are empty");
+  return Status();
+}
+
+Status InputPipeline::regionClasses(const RgbdFrameView& frame,
+                                    const PartHistogramView* histograms,
+                                    std::vector<std::uint8_t>* out) const {
+  if (out == nullptr) return invalidArgument("regionClasses: the output is null");
+  if (!segmented_ok_)
+    return Status(StatusCode::kFailedPrecondition, "regionClasses needs a successful segment()");
+  const int w = segmented_.width(), h = segmented_.height();
+  HOTRACK_RETURN_IF_ERROR(frame.validate(w, h).withContext("regionClasses"));
+  if (histograms != nullptr &&
+      (histograms->data == nullptr || histograms->width != w || histograms->height != h))
+    return invalidArgument("regionClasses: part histograms are " +
+                           std::to_string(histograms->width) + "x" +
+                           std::to_string(histograms->height) + ", expected " +
+                           std::to_string(w) + "x" + std::to_string(h));
+  out->assign(std::size_t(w) * std::size_t(h), std::uint8_t(InputRegionClass::kNone));
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
+      InputRegionClass c = InputRegionClass::kNone;
+      const double d = frame.depthMm(x, y);
+      if (d > 0 && d >= options_.depth.near_mm && d <= options_.depth.far_mm)
+        c = InputRegionClass::kRest;
+      if (segmented_.objectMask()[i] != 0) {
+        c = InputRegionClass::kObject;
+      } else if (segmented_.handDepthMm()[i] > 0) {
+        c = InputRegionClass::kHand;
+        if (histograms != nullptr && !layerOneHand(histograms->data + i * kNumPartLabels))
+          c = InputRegionClass::kArm;
+      }
+      (*out)[i] = std::uint8_t(c);
+    }
+  }
   return Status();
 }
 

@@ -84,6 +84,7 @@ void SegmentedFrame::clearRoi() {
   hand_pixels_ = 0;
   object_pixels_ = 0;
   plane_pixels_ = 0;
+  dropped_pixels_ = 0;
 }
 
 Status SegmentedFrame::compute(const RgbdFrameView& frame, const DepthRangeOptions& depth_options,
@@ -99,6 +100,7 @@ Status SegmentedFrame::compute(const RgbdFrameView& frame, const DepthRangeOptio
                            " range(s): the object cannot be segmented");
   const int w = frame.depth.width, h = frame.depth.height;
   resize(w, h);
+  margin_px_ = depth_options.roi_margin_px;
 
   // Pass 1: the bounding box of the kept readings. The range cut is done on the raw values
   // (raw · scale in [near, far]), so the loop is compares only.

@@ -269,9 +269,18 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
   const CameraIntrinsics& camera = options.camera;
   HOTRACK_RETURN_IF_ERROR(frame.validate(camera.width, camera.height).withContext("frame"));
 
-  // 1–2: depth cut and colour segmentation of the object.
+  // 1–2: depth cut, colour segmentation of the object, the hand found (from its last centre
+  // while tracking).
   Clock::time_point t = Clock::now();
-  HOTRACK_RETURN_IF_ERROR(input.segment(frame, camera, options.input));
+  HandRegionHint hint;
+  hint.scale = hand_model.scale();
+  if (initialised && hand_model.evaluate(previous.hand, &kinematics, false).ok()) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (const IsotropicGaussian& g : kinematics.gaussians) sum += g.mean.cast<double>();
+    hint.centre_mm = sum / double(kinematics.gaussians.size());
+    hint.has_centre = hint.centre_mm.allFinite() && hint.centre_mm.z() > 0;
+  }
+  HOTRACK_RETURN_IF_ERROR(input.segment(frame, camera, options.input, hint));
   result->ms.segment = msSince(t);
 
   // 3: part classification of the hand pixels.
@@ -554,6 +563,7 @@ const HandModel& Tracker::handModel() const { return impl_->hand_model; }
 const ObjectModel& Tracker::objectModel() const { return impl_->object_model; }
 const InputPipeline& Tracker::lastInput() const { return impl_->input; }
 const VisibilityMap& Tracker::lastVisibility() const { return impl_->visibility; }
+const PartHistograms& Tracker::lastPartHistograms() const { return impl_->histograms; }
 
 }  // namespace HOTRACK_ABI_NAMESPACE
 }  // namespace hotrack

@@ -1,0 +1,323 @@
+// Finding the hand (hotrack/hand_region.h): depth-connected components, the hint's component or
+// the candidates' extremities, then the kept ball and depth window.
+#include "hotrack/hand_region.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "segmentation/option_check.h"
+
+namespace hotrack {
+inline namespace HOTRACK_ABI_NAMESPACE {
+
+namespace {
+
+Status checkRange(const char* field, double value, double lo, double hi) {
+  if (!(value >= lo && value <= hi))
+    return internal::fieldError(field, value,
+                                "must be " + internal::numberText(lo) + " to " +
+                                    internal::numberText(hi));
+  return Status();
+}
+
+}  // namespace
+
+Status HandRegionOptions::validate() const {
+  HOTRACK_RETURN_IF_ERROR(checkRange("hand_region.depth_jump_mm", depth_jump_mm, 1, 500));
+  HOTRACK_RETURN_IF_ERROR(checkRange("hand_region.min_area_mm2", min_area_mm2, 0, 1e6));
+  HOTRACK_RETURN_IF_ERROR(checkRange("hand_region.hand_area_mm2", hand_area_mm2, 100, 1e6));
+  HOTRACK_RETURN_IF_ERROR(checkRange("hand_region.slice_depth_mm", slice_depth_mm, 20, 2000));
+  HOTRACK_RETURN_IF_ERROR(checkRange("hand_region.hand_length_mm", hand_length_mm, 20, 1000));
+  HOTRACK_RETURN_IF_ERROR(checkRange("hand_region.keep_radius_mm", keep_radius_mm, 20, 2000));
+  HOTRACK_RETURN_IF_ERROR(checkRange("hand_region.window_front_mm", window_front_mm, 0, 2000));
+  HOTRACK_RETURN_IF_ERROR(checkRange("hand_region.window_back_mm", window_back_mm, 0, 2000));
+  HOTRACK_RETURN_IF_ERROR(checkRange("hand_region.hint_reach_mm", hint_reach_mm, 1, 2000));
+  return internal::checkIntRange("hand_region.max_candidates", max_candidates, 1, 16);
+}
+
+Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& roi,
+                              const HandRegionOptions& options, const HandRegionHint& hint,
+                              float* hand_depth_mm, float* object_depth_mm,
+                              std::uint8_t* object_mask, HandRegion* region) {
+  if (region == nullptr) return invalidArgument("hand region: the output is null");
+  *region = HandRegion();
+  HOTRACK_RETURN_IF_ERROR(options.validate());
+  HOTRACK_RETURN_IF_ERROR(camera.validate());
+  if (!(hint.scale > 0.3 && hint.scale <= 3.0))
+    return internal::fieldError("hand_region.hint.scale", hint.scale, "must be in (0.3, 3]");
+  if (hint.has_centre && !(hint.centre_mm.allFinite() && hint.centre_mm.z() > 0))
+    return invalidArgument("hand region: the hint's centre is not finite or not in front of the "
+                           "camera");
+  if (hand_depth_mm == nullptr || object_depth_mm == nullptr)
+    return invalidArgument("hand region: a depth image is null");
+  const int W = camera.width, H = camera.height;
+  if (roi.empty()) return Status();
+  if (roi.x < 0 || roi.y < 0 || roi.x + roi.width > W || roi.y + roi.height > H)
+    return invalidArgument("hand region: the region of interest is outside the " +
+                           std::to_string(W) + "x" + std::to_string(H) + " image");
+
+  const double s = hint.scale;
+  const double jump = options.depth_jump_mm;
+  const double min_area = options.min_area_mm2 * s * s;
+  const double slice_depth = options.slice_depth_mm * s;
+  const double hand_length = options.hand_length_mm * s;
+  const double keep_r2 = std::pow(options.keep_radius_mm * s, 2);
+  const double inv_fx = 1.0 / camera.fx, inv_fy = 1.0 / camera.fy;
+  const int rx = roi.x, ry = roi.y, rw = roi.width, rh = roi.height;
+  const std::size_t n = std::size_t(rw) * std::size_t(rh);
+  labels_.assign(n, -1);
+  queue_.resize(n);
+  components_.clear();
+
+  // The foreground depth of roi-relative pixel i (hand or object), 0 when none.
+  auto depthAt = [&](std::size_t i) {
+    const std::size_t g = (i / rw + ry) * std::size_t(W) + (i % rw + rx);
+    const float h = hand_depth_mm[g];
+    return h > 0 ? h : object_depth_mm[g];
+  };
+  auto point = [&](std::size_t i, double d) {
+    const double x = double(i % rw + rx), y = double(i / rw + ry);
+    return Eigen::Vector3d((x - camera.cx) * d * inv_fx, (y - camera.cy) * d * inv_fy, d);
+  };
+
+  // 1. Depth-connected components (4-neighbours, the jump rule), with their sizes.
+  for (std::size_t seed = 0; seed < n; ++seed) {
+    if (labels_[seed] >= 0 || !(depthAt(seed) > 0)) continue;
+    const int c = static_cast<int>(components_.size());
+    Component comp;
+    comp.near_mm = std::numeric_limits<float>::max();
+    comp.hint_dist2 = std::numeric_limits<double>::max();
+    std::size_t head = 0, tail = 0;
+    queue_[tail++] = static_cast<std::int32_t>(seed);
+    labels_[seed] = c;
+    while (head < tail) {
+      const std::size_t i = std::size_t(queue_[head++]);
+      const float d = depthAt(i);
+      ++comp.pixels;
+      comp.area_mm2 += double(d) * d * inv_fx * inv_fy;
+      comp.near_mm = std::min(comp.near_mm, d);
+      if (hint.has_centre)
+        comp.hint_dist2 = std::min(comp.hint_dist2, (point(i, d) - hint.centre_mm).squaredNorm());
+      const int x = int(i % rw), y = int(i / rw);
+      const std::size_t nb[4] = {i - 1, i + 1, i - rw, i + rw};
+      const bool ok[4] = {x > 0, x + 1 < rw, y > 0, y + 1 < rh};
+      for (int k = 0; k < 4; ++k) {
+        if (!ok[k] || labels_[nb[k]] >= 0) continue;
+        const float dn = depthAt(nb[k]);
+        if (!(dn > 0) || std::abs(dn - d) > jump) continue;
+        labels_[nb[k]] = c;
+        queue_[tail++] = static_cast<std::int32_t>(nb[k]);
+      }
+    }
+    components_.push_back(comp);
+  }
+  region->components = static_cast<int>(components_.size());
+
+  // 2. The hint's component, its centre followed into the data by mean shift.
+  int chosen = -1;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  auto meanShift = [&](int c, Eigen::Vector3d start, double radius) {
+    const double r2 = radius * radius;
+    for (int it = 0; it < 3; ++it) {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      double count = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (labels_[i] != c) continue;
+        const Eigen::Vector3d p = point(i, depthAt(i));
+        if ((p - start).squaredNorm() > r2) continue;
+        sum += p;
+        count += 1;
+      }
+      if (count < 1) break;
+      start = sum / count;
+    }
+    return start;
+  };
+  if (hint.has_centre) {
+    const double reach2 = std::pow(options.hint_reach_mm * s, 2);
+    double best = reach2;
+    for (int c = 0; c < int(components_.size()); ++c) {
+      if (components_[c].area_mm2 < min_area || components_[c].hint_dist2 > best) continue;
+      best = components_[c].hint_dist2;
+      chosen = c;
+    }
+    if (chosen >= 0) {
+      centre = meanShift(chosen, hint.centre_mm, 0.5 * hand_length);
+      region->from_hint = true;
+    }
+  }
+
+  // 3. Without a hint: the nearest few components' extremities, scored.
+  if (chosen < 0) {
+    order_.clear();
+    for (int c = 0; c < int(components_.size()); ++c)
+      if (components_[c].area_mm2 >= min_area) order_.push_back(c);
+    std::sort(order_.begin(), order_.end(), [&](int a, int b) {
+      return components_[a].near_mm < components_[b].near_mm;
+    });
+    if (int(order_.size()) > options.max_candidates) order_.resize(options.max_candidates);
+    walk_mm_.assign(n, -1.0f);
+    double best_score = -std::numeric_limits<double>::max();
+    const double global_near = order_.empty() ? 0.0 : components_[order_[0]].near_mm;
+    for (int c : order_) {
+      const float slice_far = components_[c].near_mm + float(slice_depth);
+      // Roots: slice pixels on the image's border, or next to the component going on deeper.
+      std::size_t head = 0, tail = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (labels_[i] != c) continue;
+        const float d = depthAt(i);
+        if (d > slice_far) continue;
+        const int x = int(i % rw), y = int(i / rw);
+        const int gx = x + rx, gy = y + ry;
+        bool root = gx == 0 || gy == 0 || gx == W - 1 || gy == H - 1;
+        const std::size_t nb[4] = {i - 1, i + 1, i - rw, i + rw};
+        const bool ok[4] = {x > 0, x + 1 < rw, y > 0, y + 1 < rh};
+        for (int k = 0; k < 4 && !root; ++k)
+          root = ok[k] && labels_[nb[k]] == c && depthAt(nb[k]) > slice_far;
+        if (!root) continue;
+        walk_mm_[i] = 0.0f;
+        queue_[tail++] = static_cast<std::int32_t>(i);
+      }
+      // The walk: breadth first over the slice (8-neighbours), adding each step's 3D length.
+      double longest = 0;
+      while (head < tail) {
+        const std::size_t i = std::size_t(queue_[head++]);
+        const float d = depthAt(i);
+        const int x = int(i % rw), y = int(i / rw);
+        const double px = d * inv_fx;
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dx = -1; dx <= 1; ++dx) {
+            if ((dx == 0 && dy == 0) || x + dx < 0 || x + dx >= rw || y + dy < 0 || y + dy >= rh)
+              continue;
+            const std::size_t j = std::size_t(int(i) + dy * rw + dx);
+            if (labels_[j] != c || walk_mm_[j] >= 0) continue;
+            const float dj = depthAt(j);
+            if (dj > slice_far || std::abs(dj - d) > jump) continue;
+            const double lateral = px * ((dx != 0 && dy != 0) ? 1.41421356 : 1.0);
+            walk_mm_[j] = float(walk_mm_[i] + std::sqrt(lateral * lateral + double(dj - d) * (dj - d)));
+            longest = std::max(longest, double(walk_mm_[j]));
+            queue_[tail++] = static_cast<std::int32_t>(j);
+          }
+        }
+      }
+      // The extremity: the last hand length of the walk, and within a hand length of its far
+      // end (so that a torso in the slice, walked as far from the image's edge, stays out);
+      // the whole slice when nothing leaves it.
+      const bool rooted = tail > 0;
+      const double from = rooted ? std::max(0.0, longest - hand_length) : 0.0;
+      Eigen::Vector3d tip = Eigen::Vector3d::Zero();
+      if (rooted) {
+        for (std::size_t k = 0; k < tail; ++k) {
+          const std::size_t i = std::size_t(queue_[k]);
+          if (walk_mm_[i] == float(longest)) {
+            tip = point(i, depthAt(i));
+            break;
+          }
+        }
+      }
+      const double tip_r2 = hand_length * hand_length;
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      double count = 0, area = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (labels_[i] != c) continue;
+        const float d = depthAt(i);
+        if (d > slice_far || (rooted && !(walk_mm_[i] >= from))) continue;
+        if (rooted && (point(i, d) - tip).squaredNorm() > tip_r2) continue;
+        sum += point(i, d);
+        count += 1;
+        area += double(d) * d * inv_fx * inv_fy;
+      }
+      if (count < 1) continue;
+      ++region->candidates;
+      // A hand-sized extremity, near the camera: the hand is held up in front of what else is
+      // in view (torso, face, a wall); the depth counts most (a face is hand-sized).
+      const double score = -std::abs(std::log(area / (options.hand_area_mm2 * s * s))) -
+                           2.5 * (components_[c].near_mm - global_near) / slice_depth;
+      if (score > best_score) {
+        best_score = score;
+        chosen = c;
+        centre = sum / count;
+      }
+    }
+    region->score = chosen >= 0 ? best_score : 0.0;
+  }
+
+  // 4. Keep the chosen component's pixels in the ball and the window (and any nearer than the
+  // centre), the object's in the ball.
+  const double near = centre.z() - options.window_front_mm * s;
+  const double far = centre.z() + options.window_back_mm * s;
+  int x0 = W, x1 = -1, y0 = H, y1 = -1;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t g = (i / rw + ry) * std::size_t(W) + (i % rw + rx);
+    const float h = hand_depth_mm[g], o = object_depth_mm[g];
+    if (!(h > 0) && !(o > 0)) continue;
+    bool keep = false;
+    if (chosen >= 0) {
+      const float d = h > 0 ? h : o;
+      const bool in_ball = (point(i, d) - centre).squaredNorm() <= keep_r2;
+      // Other components count in front of the centre only: a finger bent toward the camera
+      // is cut from the palm by a depth jump; a torso or wall is behind.
+      keep = h > 0 ? (in_ball && d >= near && d <= far &&
+                      (labels_[i] == chosen || d <= centre.z()))
+                   : in_ball;
+    }
+    if (!keep) {
+      hand_depth_mm[g] = 0.0f;
+      object_depth_mm[g] = 0.0f;
+      if (object_mask != nullptr) object_mask[g] = 0;
+      ++region->dropped_pixels;
+      continue;
+    }
+    (h > 0 ? region->hand_pixels : region->object_pixels) += 1;
+    const int x = int(i % rw) + rx, y = int(i / rw) + ry;
+    x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+  }
+  if (chosen < 0 || x1 < 0) return Status();
+  region->found = true;
+  region->centre_mm = centre;
+  region->near_mm = near;
+  region->far_mm = far;
+  region->box = PixelRect{x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+  return Status();
+}
+
+Status SegmentedFrame::keepHandRegion(HandRegionFinder& finder, const CameraIntrinsics& camera,
+                                      const HandRegionOptions& options,
+                                      const HandRegionHint& hint, HandRegion* region) {
+  if (region == nullptr) return invalidArgument("hand region: the output is null");
+  dropped_pixels_ = 0;
+  if (camera.width != width_ || camera.height != height_) {
+    clearRoi();
+    return invalidArgument("hand region: the camera is " + std::to_string(camera.width) + "x" +
+                           std::to_string(camera.height) + " but the segmented frame is " +
+                           std::to_string(width_) + "x" + std::to_string(height_));
+  }
+  if (!options.enabled) {
+    *region = HandRegion();
+    region->found = hand_pixels_ + object_pixels_ > 0;
+    region->hand_pixels = hand_pixels_;
+    region->object_pixels = object_pixels_;
+    region->box = roi_;
+    return Status();
+  }
+  const Status s = finder.find(camera, roi_, options, hint, hand_depth_.data(),
+                               object_depth_.data(), object_mask_.data(), region);
+  if (!s.ok()) {
+    clearRoi();
+    return s;
+  }
+  hand_pixels_ = region->hand_pixels;
+  object_pixels_ = region->object_pixels;
+  dropped_pixels_ = region->dropped_pixels;
+  if (region->box.empty()) {
+    roi_ = PixelRect{};
+    return Status();
+  }
+  const PixelRect& b = region->box;
+  setRoiAround(b.x, b.x + b.width - 1, b.y, b.y + b.height - 1, margin_px_);
+  return Status();
+}
+
+}  // namespace HOTRACK_ABI_NAMESPACE
+}  // namespace hotrack
