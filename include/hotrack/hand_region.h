@@ -121,7 +121,7 @@ class HOTRACK_EXPORT HandRegionFinder {
   std::vector<float> walk_mm_;        // geodesic distance from the arm's roots, mm
   struct Component {
     int pixels = 0;
-    double area_mm2 = 0;
+    double area_mm2 = 0;     // of its hand (not object) pixels
     float near_mm = 0;       // nearest depth
     double hint_dist2 = 0;   // squared distance of the nearest pixel to the hint, mm²
   };

@@ -66,8 +66,13 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
   const double inv_fx = 1.0 / camera.fx, inv_fy = 1.0 / camera.fy;
   const int rx = roi.x, ry = roi.y, rw = roi.width, rh = roi.height;
   const std::size_t n = std::size_t(rw) * std::size_t(rh);
-  labels_.assign(n, -1);
-  queue_.resize(n);
+  // Sized for the whole image once, so that a region of interest that grows does not allocate.
+  const std::size_t image = std::size_t(W) * std::size_t(H);
+  if (labels_.size() < image) {
+    labels_.resize(image), queue_.resize(image), walk_mm_.resize(image);
+    components_.reserve(1024), order_.reserve(1024);  // more only on noise-like frames
+  }
+  std::fill_n(labels_.begin(), n, -1);
   components_.clear();
 
   // The foreground depth of roi-relative pixel i (hand or object), 0 when none.
@@ -75,6 +80,9 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
     const std::size_t g = (i / rw + ry) * std::size_t(W) + (i % rw + rx);
     const float h = hand_depth_mm[g];
     return h > 0 ? h : object_depth_mm[g];
+  };
+  auto isHand = [&](std::size_t i) {
+    return hand_depth_mm[(i / rw + ry) * std::size_t(W) + (i % rw + rx)] > 0;
   };
   auto point = [&](std::size_t i, double d) {
     const double x = double(i % rw + rx), y = double(i / rw + ry);
@@ -95,7 +103,7 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
       const std::size_t i = std::size_t(queue_[head++]);
       const float d = depthAt(i);
       ++comp.pixels;
-      comp.area_mm2 += double(d) * d * inv_fx * inv_fy;
+      if (isHand(i)) comp.area_mm2 += double(d) * d * inv_fx * inv_fy;
       comp.near_mm = std::min(comp.near_mm, d);
       if (hint.has_centre)
         comp.hint_dist2 = std::min(comp.hint_dist2, (point(i, d) - hint.centre_mm).squaredNorm());
@@ -157,7 +165,7 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
       return components_[a].near_mm < components_[b].near_mm;
     });
     if (int(order_.size()) > options.max_candidates) order_.resize(options.max_candidates);
-    walk_mm_.assign(n, -1.0f);
+    std::fill_n(walk_mm_.begin(), n, -1.0f);
     double best_score = -std::numeric_limits<double>::max();
     const double global_near = order_.empty() ? 0.0 : components_[order_[0]].near_mm;
     for (int c : order_) {
@@ -224,6 +232,7 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
         const float d = depthAt(i);
         if (d > slice_far || (rooted && !(walk_mm_[i] >= from))) continue;
         if (rooted && (point(i, d) - tip).squaredNorm() > tip_r2) continue;
+        if (!isHand(i)) continue;  // the object is walked through, not counted as hand
         sum += point(i, d);
         count += 1;
         area += double(d) * d * inv_fx * inv_fy;
