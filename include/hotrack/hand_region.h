@@ -35,9 +35,12 @@ namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {
 
 struct HOTRACK_EXPORT HandRegionOptions {
-  /// Find the hand and drop the rest of the foreground; default true. false: every pixel the
-  /// depth cut kept goes on (the behaviour before this stage existed).
-  bool enabled = true;
+  /// Find the hand and drop the rest of the foreground; default false for now: on the six
+  /// generated sequences it loses the hand on some frames (combined error 16.5 mm against 9.2
+  /// with oracle labels, docs/accuracy.md "Finding the hand"), while on real frames with a
+  /// torso behind the hand it is what makes them trackable (SR305: 20 px against 80 px).
+  /// `hotrack track --hand-region` turns it on. false: every pixel the depth cut kept goes on.
+  bool enabled = false;
   /// Neighbouring pixels whose depths differ by more are not connected; mm, 1 to 500, default
   /// 30. A finger's edge against the torso 150 mm behind it is a jump; a slanted palm at 1 m
   /// (2 mm per pixel at fx 475) is not.

@@ -256,7 +256,7 @@ TEST(HandRegion, BadInputIsAnErrorThatNamesItAndChangesNothing) {
 }
 
 // The real frames: a person holds up the right hand in front of the torso and face. The input
-// stage with its defaults (depth cut 150–1000 mm, plane removal, hand finding) must keep the
+// stage with its defaults and hand finding on (depth cut 150–1000 mm, plane removal) must keep the
 // hand and not the torso or face: on average at most 5 % of the kept pixels outside the
 // annotated hand and forearm, more on at most one frame (20210326-230536/130.png keeps 24 %: a
 // limb at the hand's depth below the wrist that the annotation does not include), and a kept
@@ -266,10 +266,12 @@ TEST(HandRegion, Sr305KeepsTheHandAndNotTheTorso) {
                                               "/tests/data/sr305");
   ASSERT_EQ(frames.size(), 19u);
   hotrack::InputPipeline pipeline;
+  hotrack::InputOptions input;
+  input.hand_region.enabled = true;  // off by default (hotrack/hand_region.h)
   double worst_outside = 0, sum_outside = 0, sum_outside_hand = 0;
   int frames_over = 0, tips = 0, tips_kept = 0;
   for (const auto& f : frames) {
-    const hotrack::Status st = pipeline.segment(f.view(), f.info.camera, hotrack::InputOptions());
+    const hotrack::Status st = pipeline.segment(f.view(), f.info.camera, input);
     ASSERT_TRUE(st.ok()) << st.toString();
     ASSERT_TRUE(pipeline.handRegion().found) << f.source;
     const cv::Mat hand_arm = f.region(true), hand = f.region(false);

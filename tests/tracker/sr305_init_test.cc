@@ -25,7 +25,9 @@ TEST(TrackerOnRealFrames, Sr305InitialisationFromEachFrameAlone) {
   double sum = 0, sum_unnamed = 0;
   int count = 0, within_goal = 0;
   for (const auto& f : frames) {
-    auto tracker = hotrack::Tracker::create(hotrack::TrackerOptions::forSequence(f.info));
+    hotrack::TrackerOptions options = hotrack::TrackerOptions::forSequence(f.info);
+    options.input.hand_region.enabled = true;  // off by default (hotrack/hand_region.h)
+    auto tracker = hotrack::Tracker::create(options);
     ASSERT_TRUE(tracker.ok()) << tracker.status().toString();
     hotrack::TrackResult result;
     const hotrack::Status s = (*tracker)->track(f.view(), &result);

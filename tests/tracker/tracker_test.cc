@@ -296,9 +296,7 @@ TEST(TrackerObject, AQuarterTurnedBoxIsTurnedBack) {
         // turn alone leaves it 10–40 mm off.
         EXPECT_LT(*e->corners_mm, 10.0) << axis;
       } else {
-        // Without the check it stays far off (39–60 mm: 39.4 about one axis since the hand is
-        // found before the forests, issue 18).
-        EXPECT_GT(*e->corners_mm, 30.0) << axis;
+        EXPECT_GT(*e->corners_mm, 40.0) << axis;
       }
     }
   }
