@@ -646,7 +646,9 @@ int OpenNi2Source::Impl::decide(hotrack::RgbdFrame* frame, Status* error) {
     }
     // The colour frame nearest in time. It is known to be the nearest once a colour frame at
     // or after the depth frame has arrived (later ones are farther), when nothing more will
-    // come, or when depth has run three frames ahead of colour.
+    // come, or when depth has run three frames ahead of colour. A recording made on a busy
+    // machine can hold colour frames well after the depth frames of their time, so from a file
+    // depth may run 30 frames ahead: every frame will come, and waiting costs only memory.
     const double d_us = double(d.timestamp_us);
     int best = -1;
     double best_gap = 0;
@@ -656,7 +658,8 @@ int OpenNi2Source::Impl::decide(hotrack::RgbdFrame* frame, Status* error) {
       if (best < 0 || gap < best_gap) best = int(i), best_gap = gap;
       if (double(color_queue[i].timestamp_us) >= d_us) later_seen = true;
     }
-    if (!later_seen && !exhausted && depth_queue.size() < 3) return 0;
+    const std::size_t ahead = is_file ? 30 : 3;
+    if (!later_seen && !exhausted && depth_queue.size() < ahead) return 0;
     if (best >= 0 && best_gap <= options.max_skew_ms * 1000.0) {
       stats.max_skew_ms = std::max(stats.max_skew_ms, best_gap / 1000.0);
       emit(d, &color_queue[std::size_t(best)], frame);
@@ -769,15 +772,19 @@ void OpenNi2Source::Impl::close() {
     if (dummy && (depth_started || color_started)) {
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     } else if (is_file && (depth_started || color_started)) {
-      // The file player's thread walks its list of streams without a lock, in a tight loop
-      // once the file has ended; destroying a stream then can crash it. With every stream
-      // stopped it sleeps 10 ms between walks: destroy while it sleeps.
+      // A frame the file player's thread is delivering when the streams stop lands in them
+      // after stop() returns: time for it to land.
       std::this_thread::sleep_for(std::chrono::milliseconds(30));
     }
+    // A file device is closed before its streams are destroyed. Its player thread walks its
+    // list of streams without a lock, in a tight loop once the file has ended, and crashed on
+    // a stream being destroyed (a sleep before destroying was not enough on a loaded machine);
+    // closing joins that thread first.
+    if (is_file) device.close();
     if (depth_created) depth.destroy();
     if (color_created) color.destroy();
     depth_started = color_started = depth_created = color_created = false;
-    device.close();
+    if (!is_file) device.close();
     device_open = false;
   }
   if (openni_initialised) {
