@@ -9,7 +9,9 @@
 // 1. The foreground (the depth cut's hand and object pixels) is split into depth-connected
 //    components: 4-neighbours whose depths differ by at most `depth_jump_mm`.
 // 2. With a hint (the previous frame's hand centre while tracking), the component that comes
-//    nearest the hint is the hand's, and its centre follows the data by a few mean-shift steps.
+//    nearest the hint is the hand's, and so are the others it reaches that are not
+//    torso-sized (a held object or a finger can cut the hand in pieces); the centre follows
+//    their hand pixels by a few mean-shift steps.
 // 3. Without one, each of the nearest few components is a candidate: its near slice (the
 //    pixels within a hand's depth of its nearest point) is walked from where the arm leaves it
 //    (the image's border, or the slice's back edge where the component goes on deeper) and the
@@ -17,8 +19,13 @@
 //    hand-sized that extremity is and how near the camera.
 // 4. The region kept: the chosen component's pixels within a ball of `keep_radius_mm` around
 //    the hand's centre and inside a depth window around it (and, of other components, those
-//    in front of the centre: a finger bent toward the camera is cut from the palm by a depth
-//    jump, while a torso or a wall lies behind); object pixels within the ball too.
+//    in front of the centre, or behind it when smaller than half a hand: a finger bent toward
+//    the camera, the far fingers seen through a pinch, while a torso or a wall lies behind and
+//    is larger); object pixels within the ball too.
+// 5. The object, found by colour, is kept where it touches the ball (held) and also where it
+//    stands apart (before the grasp, after release): the object-coloured component nearest
+//    the object's hint while it is tracked, else one the hand holds, else the largest;
+//    object-coloured specks and look-alikes elsewhere are dropped.
 // All lengths are of the default hand (scale 1) and are multiplied by HandRegionHint::scale.
 #pragma once
 
@@ -35,12 +42,12 @@ namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {
 
 struct HOTRACK_EXPORT HandRegionOptions {
-  /// Find the hand and drop the rest of the foreground; default false for now: on the six
-  /// generated sequences it loses the hand on some frames (combined error 16.5 mm against 9.2
-  /// with oracle labels, docs/accuracy.md "Finding the hand"), while on real frames with a
-  /// torso behind the hand it is what makes them trackable (SR305: 20 px against 80 px).
-  /// `hotrack track --hand-region` turns it on. false: every pixel the depth cut kept goes on.
-  bool enabled = false;
+  /// Find the hand and drop the rest of the foreground; default true. On real frames with a
+  /// torso behind the hand it is what makes them trackable (SR305: 20 px against 80 px); on
+  /// the six generated sequences it changes the combined error from 9.2 to 9.1 mm (oracle
+  /// labels) and 10.8 to 11.0 mm (forests), docs/accuracy.md "Finding the hand".
+  /// false (`hotrack track --no-hand-region`): every pixel the depth cut kept goes on.
+  bool enabled = true;
   /// Neighbouring pixels whose depths differ by more are not connected; mm, 1 to 500, default
   /// 30. A finger's edge against the torso 150 mm behind it is a jump; a slanted palm at 1 m
   /// (2 mm per pixel at fx 475) is not.
@@ -71,6 +78,9 @@ struct HOTRACK_EXPORT HandRegionOptions {
   /// Without a hint, this many components (nearest first) are tried as candidates; 1 to 16,
   /// default 4.
   int max_candidates = 4;
+  /// An object-coloured component apart from the hand smaller than this is a speck, not the
+  /// object; mm², 0 to 1e6, default 400 (a 20 mm face; a 50 mm cube shows 2500–4000).
+  double min_object_area_mm2 = 400.0;
 
   /// ok, or an error naming the field ("hand_region.depth_jump_mm = 0: must be 1 to 500").
   Status validate() const;
@@ -85,6 +95,11 @@ struct HOTRACK_EXPORT HandRegionHint {
   /// the frame alone.
   bool has_centre = false;
   Eigen::Vector3d centre_mm = Eigen::Vector3d::Zero();
+  /// The object's centre in the previous frame (mm, camera frame), when it is tracked; its
+  /// colour component is the one within hint_reach_mm of it. false: one the hand holds, else
+  /// the largest.
+  bool has_object_centre = false;
+  Eigen::Vector3d object_centre_mm = Eigen::Vector3d::Zero();
 };
 
 /// The found hand.
@@ -127,9 +142,19 @@ class HOTRACK_EXPORT HandRegionFinder {
     double area_mm2 = 0;     // of its hand (not object) pixels
     float near_mm = 0;       // nearest depth
     double hint_dist2 = 0;   // squared distance of the nearest pixel to the hint, mm²
+    bool is_hand = false;    // chosen as (a piece of) the hand
   };
   std::vector<Component> components_;
   std::vector<int> order_;
+  std::vector<std::int32_t> object_labels_;  // object-coloured component per pixel, -1 none
+  struct ObjectComponent {
+    double area_mm2 = 0;
+    double hint_dist2 = 0;  // squared distance of its nearest pixel to the object hint, mm²
+    double centre_dist2 = 0;  // squared distance of its nearest pixel to the hand's centre, mm²
+    bool held = false;      // it reaches into the ball around the hand
+  };
+  std::vector<ObjectComponent> object_components_;
+  std::vector<std::uint8_t> object_kept_;   // per object component
 };
 
 /// Per-pixel classes of what the input stage made of a frame, for looking at and for tests.

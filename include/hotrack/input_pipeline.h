@@ -26,7 +26,7 @@ struct HOTRACK_EXPORT InputOptions {
   /// SupportPlaneOptions).
   SupportPlaneOptions plane{true};
   ObjectSegmentationOptions object;
-  /// Finding the hand after the plane's removal (hotrack/hand_region.h); off by default (see
+  /// Finding the hand after the plane's removal (hotrack/hand_region.h); on by default (see
   /// HandRegionOptions::enabled).
   HandRegionOptions hand_region;
   QuadtreeOptions quadtree;

@@ -49,7 +49,7 @@ struct TrackCliOptions {
   bool no_contact = false;
   bool no_object_turns = false;
   bool keep_plane = false;
-  bool hand_region = false;
+  bool no_hand_region = false;
   bool no_temporal = false;
   bool data_only = false;
   bool quiet = false;
@@ -193,7 +193,7 @@ hotrack::Status applyFlags(const TrackCliOptions& o, bool has_labels,
   if (o.no_contact) options->weights.contact = 0;
   if (o.no_object_turns) options->object_turns = false;
   if (o.keep_plane) options->input.plane.enabled = false;
-  if (o.hand_region) options->input.hand_region.enabled = true;
+  if (o.no_hand_region) options->input.hand_region.enabled = false;
   if (o.no_temporal) options->weights.temporal = 0;
   if (o.data_only) {
     options->weights = hotrack::EnergyWeights{0, 0, 0, 0, 0, 0};
@@ -471,9 +471,9 @@ Command addTrackCommand(CLI::App& app) {
   sub->add_flag("--no-object-turns", o->no_object_turns,
                 "Ablation: no quarter-turn check of the object after the selection");
   sub->add_flag("--no-temporal", o->no_temporal, "Ablation: w_t = 0");
-  sub->add_flag("--hand-region", o->hand_region,
-                "Find the hand first and drop the rest of the depth cut (torso, table, clutter); "
-                "for real scenes, off by default (hotrack/hand_region.h)");
+  sub->add_flag("--no-hand-region", o->no_hand_region,
+                "Ablation: keep every pixel of the depth cut (torso, table, clutter) instead of "
+                "finding the hand first (hotrack/hand_region.h)");
   sub->add_flag("--keep-plane", o->keep_plane,
                 "Do not remove a supporting plane (a table) after the depth cut");
   sub->add_flag("--data-only", o->data_only, "Ablation: E_a alone, one proposal");

@@ -33,6 +33,8 @@ Status HandRegionOptions::validate() const {
   HOTRACK_RETURN_IF_ERROR(checkRange("hand_region.window_front_mm", window_front_mm, 0, 2000));
   HOTRACK_RETURN_IF_ERROR(checkRange("hand_region.window_back_mm", window_back_mm, 0, 2000));
   HOTRACK_RETURN_IF_ERROR(checkRange("hand_region.hint_reach_mm", hint_reach_mm, 1, 2000));
+  HOTRACK_RETURN_IF_ERROR(
+      checkRange("hand_region.min_object_area_mm2", min_object_area_mm2, 0, 1e6));
   return internal::checkIntRange("hand_region.max_candidates", max_candidates, 1, 16);
 }
 
@@ -49,6 +51,9 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
   if (hint.has_centre && !(hint.centre_mm.allFinite() && hint.centre_mm.z() > 0))
     return invalidArgument("hand region: the hint's centre is not finite or not in front of the "
                            "camera");
+  if (hint.has_object_centre && !(hint.object_centre_mm.allFinite() && hint.object_centre_mm.z() > 0))
+    return invalidArgument("hand region: the hint's object centre is not finite or not in front "
+                           "of the camera");
   if (hand_depth_mm == nullptr || object_depth_mm == nullptr)
     return invalidArgument("hand region: a depth image is null");
   const int W = camera.width, H = camera.height;
@@ -62,6 +67,7 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
   const double min_area = options.min_area_mm2 * s * s;
   const double slice_depth = options.slice_depth_mm * s;
   const double hand_length = options.hand_length_mm * s;
+  const double hand_area = options.hand_area_mm2 * s * s;
   const double keep_r2 = std::pow(options.keep_radius_mm * s, 2);
   const double inv_fx = 1.0 / camera.fx, inv_fy = 1.0 / camera.fy;
   const int rx = roi.x, ry = roi.y, rw = roi.width, rh = roi.height;
@@ -70,7 +76,9 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
   const std::size_t image = std::size_t(W) * std::size_t(H);
   if (labels_.size() < image) {
     labels_.resize(image), queue_.resize(image), walk_mm_.resize(image);
+    object_labels_.resize(image);
     components_.reserve(1024), order_.reserve(1024);  // more only on noise-like frames
+    object_components_.reserve(1024), object_kept_.reserve(1024);
   }
   std::fill_n(labels_.begin(), n, -1);
   components_.clear();
@@ -125,13 +133,14 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
   // 2. The hint's component, its centre followed into the data by mean shift.
   int chosen = -1;
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  auto meanShift = [&](int c, Eigen::Vector3d start, double radius) {
+  // Over the hand's components and their hand pixels: a held object does not pull the centre.
+  auto meanShift = [&](Eigen::Vector3d start, double radius) {
     const double r2 = radius * radius;
     for (int it = 0; it < 3; ++it) {
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
       double count = 0;
       for (std::size_t i = 0; i < n; ++i) {
-        if (labels_[i] != c) continue;
+        if (labels_[i] < 0 || !components_[std::size_t(labels_[i])].is_hand || !isHand(i)) continue;
         const Eigen::Vector3d p = point(i, depthAt(i));
         if ((p - start).squaredNorm() > r2) continue;
         sum += p;
@@ -151,7 +160,14 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
       chosen = c;
     }
     if (chosen >= 0) {
-      centre = meanShift(chosen, hint.centre_mm, 0.5 * hand_length);
+      // The object or a finger can cut the hand into pieces: those the hint reaches are the
+      // hand's too, unless torso-sized.
+      components_[std::size_t(chosen)].is_hand = true;
+      for (Component& c : components_) {
+        if (c.area_mm2 >= min_area && c.hint_dist2 <= reach2 && c.area_mm2 <= 4 * hand_area)
+          c.is_hand = true;
+      }
+      centre = meanShift(hint.centre_mm, 0.5 * hand_length);
       region->from_hint = true;
     }
   }
@@ -241,7 +257,7 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
       ++region->candidates;
       // A hand-sized extremity, near the camera: the hand is held up in front of what else is
       // in view (torso, face, a wall); the depth counts most (a face is hand-sized).
-      const double score = -std::abs(std::log(area / (options.hand_area_mm2 * s * s))) -
+      const double score = -std::abs(std::log(area / hand_area)) -
                            2.5 * (components_[c].near_mm - global_near) / slice_depth;
       if (score > best_score) {
         best_score = score;
@@ -250,10 +266,71 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
       }
     }
     region->score = chosen >= 0 ? best_score : 0.0;
+    if (chosen >= 0) components_[std::size_t(chosen)].is_hand = true;
   }
 
-  // 4. Keep the chosen component's pixels in the ball and the window (and any nearer than the
-  // centre), the object's in the ball.
+  // 4. The object's colour components (object pixels only, the jump rule): the one the object
+  // hint reaches, else the one nearest the hand (a jar of the same colour on the table is
+  // farther than the object the hand holds or reaches for), else (no hand) the largest; specks
+  // are not the object.
+  std::fill_n(object_labels_.begin(), n, -1);
+  object_components_.clear();
+  for (std::size_t seed = 0; seed < n; ++seed) {
+    if (object_labels_[seed] >= 0 || isHand(seed) || !(depthAt(seed) > 0)) continue;
+    const int c = static_cast<int>(object_components_.size());
+    ObjectComponent comp;
+    comp.hint_dist2 = std::numeric_limits<double>::max();
+    comp.centre_dist2 = std::numeric_limits<double>::max();
+    std::size_t head = 0, tail = 0;
+    queue_[tail++] = static_cast<std::int32_t>(seed);
+    object_labels_[seed] = c;
+    while (head < tail) {
+      const std::size_t i = std::size_t(queue_[head++]);
+      const float d = depthAt(i);
+      comp.area_mm2 += double(d) * d * inv_fx * inv_fy;
+      if (chosen >= 0) {
+        const double d2 = (point(i, d) - centre).squaredNorm();
+        comp.centre_dist2 = std::min(comp.centre_dist2, d2);
+        if (d2 <= keep_r2) comp.held = true;
+      }
+      if (hint.has_object_centre)
+        comp.hint_dist2 =
+            std::min(comp.hint_dist2, (point(i, d) - hint.object_centre_mm).squaredNorm());
+      const int x = int(i % rw), y = int(i / rw);
+      const std::size_t nb[4] = {i - 1, i + 1, i - rw, i + rw};
+      const bool ok[4] = {x > 0, x + 1 < rw, y > 0, y + 1 < rh};
+      for (int k = 0; k < 4; ++k) {
+        if (!ok[k] || object_labels_[nb[k]] >= 0 || isHand(nb[k])) continue;
+        const float dn = depthAt(nb[k]);
+        if (!(dn > 0) || std::abs(dn - d) > jump) continue;
+        object_labels_[nb[k]] = c;
+        queue_[tail++] = static_cast<std::int32_t>(nb[k]);
+      }
+    }
+    object_components_.push_back(comp);
+  }
+  object_kept_.assign(object_components_.size(), 0);
+  {
+    const double min_object_area = options.min_object_area_mm2 * s * s;
+    const double reach2 = std::pow(options.hint_reach_mm * s, 2);
+    int pick = -1;
+    for (int c = 0; c < int(object_components_.size()); ++c) {
+      const ObjectComponent& o = object_components_[c];
+      if (o.area_mm2 < min_object_area) continue;
+      if (hint.has_object_centre) {
+        if (o.hint_dist2 <= reach2 &&
+            (pick < 0 || o.hint_dist2 < object_components_[pick].hint_dist2))
+          pick = c;
+      } else if (pick < 0 || (chosen >= 0 && o.centre_dist2 < object_components_[pick].centre_dist2) ||
+                 (chosen < 0 && o.area_mm2 > object_components_[pick].area_mm2)) {
+        pick = c;  // the nearest to the hand, else the largest
+      }
+    }
+    if (pick >= 0) object_kept_[pick] = 1;
+  }
+
+  // 5. Keep the chosen component's pixels in the ball and the window (and any nearer than the
+  // centre); object pixels in the ball (held) or of the object's component.
   const double near = centre.z() - options.window_front_mm * s;
   const double far = centre.z() + options.window_back_mm * s;
   int x0 = W, x1 = -1, y0 = H, y1 = -1;
@@ -261,15 +338,20 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
     const std::size_t g = (i / rw + ry) * std::size_t(W) + (i % rw + rx);
     const float h = hand_depth_mm[g], o = object_depth_mm[g];
     if (!(h > 0) && !(o > 0)) continue;
-    bool keep = false;
-    if (chosen >= 0) {
+    bool keep = !(h > 0) && object_labels_[i] >= 0 && object_kept_[object_labels_[i]] != 0;
+    if (chosen >= 0 && !keep) {
       const float d = h > 0 ? h : o;
-      const bool in_ball = (point(i, d) - centre).squaredNorm() <= keep_r2;
-      // Other components count in front of the centre only: a finger bent toward the camera
-      // is cut from the palm by a depth jump; a torso or wall is behind.
-      keep = h > 0 ? (in_ball && d >= near && d <= far &&
-                      (labels_[i] == chosen || d <= centre.z()))
-                   : in_ball;
+      // Other components count in front of the centre (a finger bent toward the camera is
+      // cut from the palm by a depth jump), or behind it when finger-sized (under min_area:
+      // fingertips seen past the object or through a pinch's loop); a torso, face, wall or a
+      // jar on the table is larger.
+      const int l = labels_[i];
+      const Component& comp = components_[std::size_t(l)];
+      const double d2 = (point(i, d) - centre).squaredNorm();
+      keep = h > 0 ? (d2 <= keep_r2 && d >= near && d <= far &&
+                      (comp.is_hand || d <= centre.z() ||
+                       comp.area_mm2 < min_area))
+                   : d2 <= keep_r2;
     }
     if (!keep) {
       hand_depth_mm[g] = 0.0f;
@@ -282,12 +364,13 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
     const int x = int(i % rw) + rx, y = int(i / rw) + ry;
     x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
   }
-  if (chosen < 0 || x1 < 0) return Status();
+  if (x1 < 0) return Status();
+  region->box = PixelRect{x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+  if (chosen < 0) return Status();  // the object alone, when it stands apart
   region->found = true;
   region->centre_mm = centre;
   region->near_mm = near;
   region->far_mm = far;
-  region->box = PixelRect{x0, y0, x1 - x0 + 1, y1 - y0 + 1};
   return Status();
 }
 

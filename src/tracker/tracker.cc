@@ -280,6 +280,12 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
     hint.centre_mm = sum / double(kinematics.gaussians.size());
     hint.has_centre = hint.centre_mm.allFinite() && hint.centre_mm.z() > 0;
   }
+  if (initialised && object_initialised && !object_model.empty()) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (const IsotropicGaussian& g : object_model.localGaussians()) sum += g.mean.cast<double>();
+    hint.object_centre_mm = previous.object * (sum / double(object_model.localGaussians().size()));
+    hint.has_object_centre = hint.object_centre_mm.allFinite() && hint.object_centre_mm.z() > 0;
+  }
   HOTRACK_RETURN_IF_ERROR(input.segment(frame, camera, options.input, hint));
   result->ms.segment = msSince(t);
 

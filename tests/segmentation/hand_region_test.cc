@@ -159,6 +159,92 @@ TEST(HandRegion, HintFollowsTheHandPastANearerDistractor) {
   EXPECT_GE(kept, 0.98);
 }
 
+// An object-coloured box of object depth z over [x0, x1) × [y0, y1).
+void objectBox(Scene* s, int x0, int y0, int x1, int y1, float z) {
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) s->object[s->at(x, y)] = z, s->depth[s->at(x, y)] = 0.0f;
+}
+
+TEST(HandRegion, AnObjectApartFromTheHandIsKeptAndSpecksAreNot) {
+  // Before the grasp: the object stands on its own 250 px from the hand; an object-coloured
+  // speck (a 3x3 patch) elsewhere is not the object.
+  Scene s;
+  s.hand(60, 120, 500);
+  s.band(60, 240, 520, 60, 160, 505, 12);
+  objectBox(&s, 220, 100, 260, 160, 550.0f);
+  objectBox(&s, 150, 20, 153, 23, 540.0f);
+  HandRegionFinder finder;
+  HandRegion region;
+  ASSERT_TRUE(finder.find(s.camera, s.all(), {}, {}, s.depth.data(), s.object.data(), nullptr,
+                          &region).ok());
+  ASSERT_TRUE(region.found);
+  EXPECT_EQ(region.object_pixels, 40 * 60);
+  EXPECT_GT(s.object[s.at(240, 130)], 0.0f);
+  EXPECT_EQ(s.object[s.at(151, 21)], 0.0f);
+  EXPECT_GE(region.box.x + region.box.width, 260);  // the region spans hand and object
+}
+
+TEST(HandRegion, TheObjectHintPicksItsComponentOverALargerOne) {
+  Scene s;
+  s.hand(60, 120, 500);
+  objectBox(&s, 200, 30, 230, 60, 600.0f);    // the tracked object, small
+  objectBox(&s, 200, 140, 300, 230, 650.0f);  // a larger object-coloured thing
+  HandRegionHint hint;
+  hint.has_object_centre = true;
+  hint.object_centre_mm = s.camera.backProject(212, 47, 610);
+  HandRegionFinder finder;
+  HandRegion region;
+  ASSERT_TRUE(finder.find(s.camera, s.all(), {}, hint, s.depth.data(), s.object.data(), nullptr,
+                          &region).ok());
+  EXPECT_GT(s.object[s.at(215, 45)], 0.0f);
+  EXPECT_EQ(s.object[s.at(250, 185)], 0.0f);
+  EXPECT_EQ(region.object_pixels, 30 * 30);
+  // Without the hint the one nearest the hand is taken, though it is the smaller.
+  Scene t;
+  t.hand(60, 120, 500);
+  objectBox(&t, 150, 30, 180, 60, 520.0f);
+  objectBox(&t, 220, 140, 310, 230, 650.0f);
+  ASSERT_TRUE(finder.find(t.camera, t.all(), {}, {}, t.depth.data(), t.object.data(), nullptr,
+                          &region).ok());
+  EXPECT_GT(t.object[t.at(165, 45)], 0.0f);
+  EXPECT_EQ(t.object[t.at(250, 185)], 0.0f);
+  EXPECT_EQ(region.object_pixels, 30 * 30);
+  // With no hand in view, the largest.
+  Scene u;
+  objectBox(&u, 150, 30, 180, 60, 520.0f);
+  objectBox(&u, 220, 140, 310, 230, 650.0f);
+  ASSERT_TRUE(finder.find(u.camera, u.all(), {}, {}, u.depth.data(), u.object.data(), nullptr,
+                          &region).ok());
+  EXPECT_FALSE(region.found);
+  EXPECT_EQ(region.object_pixels, 90 * 90);
+}
+
+TEST(HandRegion, AHandCutInTwoByItsObjectKeepsBothPieces) {
+  // Seen from the side, the held object hides the hand's middle: the fingertips beyond it are
+  // a component of their own, 60 mm behind the palm's, which the hint reaches.
+  Scene s;
+  s.hand(150, 130, 500, 0, -1);
+  s.band(150, 240, 520, 150, 170, 505, 12);
+  for (int y = 0; y < s.h(); ++y)
+    for (int x = 0; x < s.w(); ++x)
+      if (y < 90 && s.depth[s.at(x, y)] > 0) s.depth[s.at(x, y)] += 60.0f;  // the far fingers
+  objectBox(&s, 110, 88, 190, 104, 470.0f);
+  HandRegionHint hint;
+  hint.has_centre = true;
+  hint.centre_mm = s.camera.backProject(150, 115, 510);
+  HandRegionFinder finder;
+  HandRegion region;
+  ASSERT_TRUE(finder.find(s.camera, s.all(), {}, hint, s.depth.data(), s.object.data(), nullptr,
+                          &region).ok());
+  ASSERT_TRUE(region.found);
+  EXPECT_GE(region.components, 2);
+  double wrong = 0, kept = 0;
+  s.score(&wrong, &kept);
+  EXPECT_GE(kept, 0.98);
+  // The centre is the hand's pixels', not pulled onto the nearer object.
+  EXPECT_GT(region.centre_mm.z(), 490);
+}
+
 TEST(HandRegion, HintTooFarSearchesTheFrameAlone) {
   Scene s;
   s.hand(160, 120, 500);
@@ -267,7 +353,6 @@ TEST(HandRegion, Sr305KeepsTheHandAndNotTheTorso) {
   ASSERT_EQ(frames.size(), 19u);
   hotrack::InputPipeline pipeline;
   hotrack::InputOptions input;
-  input.hand_region.enabled = true;  // off by default (hotrack/hand_region.h)
   double worst_outside = 0, sum_outside = 0, sum_outside_hand = 0;
   int frames_over = 0, tips = 0, tips_kept = 0;
   for (const auto& f : frames) {

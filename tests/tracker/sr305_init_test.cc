@@ -26,7 +26,6 @@ TEST(TrackerOnRealFrames, Sr305InitialisationFromEachFrameAlone) {
   int count = 0, within_goal = 0;
   for (const auto& f : frames) {
     hotrack::TrackerOptions options = hotrack::TrackerOptions::forSequence(f.info);
-    options.input.hand_region.enabled = true;  // off by default (hotrack/hand_region.h)
     auto tracker = hotrack::Tracker::create(options);
     ASSERT_TRUE(tracker.ok()) << tracker.status().toString();
     hotrack::TrackResult result;

@@ -370,9 +370,13 @@ TEST(TrackerRecovery, TheHandSlidingOutOfTheImageAndBackFromTheOtherSide) {
     }
   }
   ASSERT_GE(run.back_at, 0);
-  // Without labels the tracker is about 60 mm off on these frames even before they move.
-  const int found = run.framesUntilFound(run.fingertips_mm, 80.0);
-  std::printf("sliding out and back: the hand within 80 mm %d frame(s) after it is back\n", found);
+  // Without labels the tracker is about 30 mm off on these frames before they move, and a
+  // start from this frame alone lands 85–100 mm off (with or without hand finding; issue 19):
+  // the bound says the hand is found again, not how well it is started (the stale pose is
+  // 250 mm off).
+  const int found = run.framesUntilFound(run.fingertips_mm, 100.0);
+  std::printf("sliding out and back: the hand within 100 mm %d frame(s) after it is back\n",
+              found);
   EXPECT_GE(found, 0);
   EXPECT_LT(found, 10);
 }

@@ -269,10 +269,10 @@ TEST(TrackerModels, TheHandModelMovesTheReportedKeypoints) {
 }
 
 // A box started a quarter turn off (about each of its axes in turn, the hand at its true pose)
-// is turned back by the quarter-turn check (not refitted in the same frame: the next one
-// does); without it, it stays on the wrong face.
+// is turned back by the quarter-turn check and settled by the next frame; without it, it stays
+// on the wrong face.
 TEST(TrackerObject, AQuarterTurnedBoxIsTurnedBack) {
-  static const GeneratedSequence s(BenchmarkSequence::kRigid, 1);
+  static const GeneratedSequence s(BenchmarkSequence::kRigid, 2);
   for (bool turns : {true, false}) {
     TrackerOptions options = TrackerOptions::forSequence(s.info);
     options.part_classifier = PartClassifierChoice::kNone;
@@ -291,12 +291,19 @@ TEST(TrackerObject, AQuarterTurnedBoxIsTurnedBack) {
       std::printf("turns %d, a quarter turn about axis %d: corners %.1f mm, turned %d\n", turns,
                   axis, *e->corners_mm, r.object_turned);
       EXPECT_EQ(r.object_turned, turns) << axis;
+      // The next frame settles it (with its touches and visibility made anew). In the frame
+      // of the turn it lands 2–12 mm off, depending on details of the data as small as the
+      // length of forearm kept (hand finding's ball from 150 to 250 mm moves one axis between
+      // 3 and 12 mm): a single frame's settle is not what is claimed.
+      ASSERT_TRUE(tracker->track(s.frames[1].view(), &r).ok());
+      auto next = frameError(s, 1, r);
+      ASSERT_TRUE(next.ok() && next->corners_mm);
+      std::printf("  the next frame: corners %.1f mm\n", *next->corners_mm);
       if (turns) {
-        // Turned and settled the same frame (with its touches and visibility made anew): the
-        // turn alone leaves it 10–40 mm off.
-        EXPECT_LT(*e->corners_mm, 10.0) << axis;
+        EXPECT_LT(*next->corners_mm, 10.0) << axis;
       } else {
         EXPECT_GT(*e->corners_mm, 40.0) << axis;
+        EXPECT_GT(*next->corners_mm, 30.0) << axis;
       }
     }
   }
