@@ -31,6 +31,16 @@ struct RenderPlane {
   std::array<std::uint8_t, 3> bgr{{120, 130, 140}};  ///< albedo
 };
 
+/// A solid that is not the tracked hand or object: a torso, a head, the other arm, a jar on the
+/// table. Drawn with its own label, so that training images can teach the forests to reject it.
+struct RenderClutter {
+  ObjectShapeSpec shape;  ///< box, cylinder or sphere (not kNone), mm
+  RigidPose cam_from_shape;
+  std::array<std::uint8_t, 3> bgr{{120, 120, 120}};  ///< albedo
+  /// kBackground (default) or kArm (the other arm); any other label is an error.
+  PartLabel label = PartLabel::kBackground;
+};
+
 /// What to draw in one frame.
 struct HOTRACK_EXPORT RenderScene {
   /// The hand's geometry (bone lengths and widths, side) and its pose. The renderer reads the
@@ -49,6 +59,7 @@ struct HOTRACK_EXPORT RenderScene {
   std::array<std::uint8_t, 3> object_bgr{{200, 60, 30}};  ///< blue: H ≈ 115 in OpenCV HSV
 
   std::vector<RenderPlane> planes;  ///< background planes (a table, a wall); may be empty
+  std::vector<RenderClutter> clutter;  ///< other solids (a person, things on a table); may be empty
 
   /// ok, or an error naming the field out of range ("scene.forearm_length_mm = 700: …",
   /// "scene.planes[1].normal …", "scene.object.size_mm[2] …", "scene.hand_pose.rotation …").

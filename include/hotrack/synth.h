@@ -123,6 +123,13 @@ struct HOTRACK_EXPORT BenchmarkOptions {
   CameraIntrinsics camera = defaultSynthCamera();
   bool write_color = true;
   bool write_labels = true;
+  /// Distractors drawn in every frame (issue 18): a person whose front is 150–400 mm behind
+  /// the hand (torso, head, the other arm), and 2–4 things standing on a table 100–300 mm from
+  /// the hand (the script's table, else one added below the hand). Placed once per sequence
+  /// from `seed`, clear of the hand and object in every frame. Default off: the six sequences
+  /// as the paper describes them.
+  bool distractor_person = false;
+  bool distractor_table = false;
   /// Optional, see SynthProgressCallback.
   SynthProgressCallback progress;
 
@@ -223,6 +230,13 @@ struct HOTRACK_EXPORT TrainingSetOptions {
   /// normal leans 10° to 70° towards the camera from the image's up, turned up to ±30° about
   /// the optical axis; it passes 0 to 60 mm below the hand's lowest joint.
   double table_probability = 0.5;
+  /// Share of images with a person behind the hand (torso, head, the other arm, 150–400 mm
+  /// behind it; the other arm labelled arm, the rest background); 0 to 1, default 0 (the
+  /// training sets of docs/forest.md), 0.4 for the distractor sets.
+  double person_probability = 0.0;
+  /// Share of the images with a table that also get 2–4 things standing on it 100–300 mm from
+  /// the hand (labelled background); 0 to 1, default 0.
+  double table_objects_probability = 0.0;
   /// Distance of the palm's centre from the camera; mm, 200 to 1500, min <= max. Default 300 to
   /// 700 (the benchmark's range).
   double min_distance_mm = 300.0;

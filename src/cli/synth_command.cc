@@ -8,6 +8,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "cli/commands.h"
 #include "cli/progress.h"
@@ -23,6 +24,8 @@ struct SynthOptions {
   int frames = 0;
   std::string noise = "on";
   int count = 0;
+  std::vector<std::string> distractors;  // benchmark: person, table
+  double person = 0, table_objects = 0;  // training: shares of images
 };
 
 int fail(const hotrack::Status& status) {
@@ -35,6 +38,10 @@ int runBenchmark(const SynthOptions& o) {
   options.frames = o.frames;
   options.seed = o.seed;
   options.noise = o.noise == "on";
+  for (const std::string& d : o.distractors) {
+    if (d == "person") options.distractor_person = true;
+    if (d == "table") options.distractor_table = true;
+  }
   hotrack::Status valid = options.validate();
   if (!valid.ok()) return fail(valid);
 
@@ -75,6 +82,8 @@ int runTraining(const SynthOptions& o) {
   hotrack::TrainingSetOptions options;
   options.count = o.count;
   options.seed = o.seed;
+  options.person_probability = o.person;
+  options.table_objects_probability = o.table_objects;
   hotrack::Status valid = options.validate();
   if (!valid.ok()) return fail(valid);
   Progress progress("hotrack synth", options.count);
@@ -112,6 +121,12 @@ Command addSynthCommand(CLI::App& app) {
       ->check(CLI::Range(0, 100000));
   benchmark->add_option("--noise", options->noise, "Sensor noise: on (default) or off")
       ->check(CLI::IsMember({"on", "off"}));
+  benchmark
+      ->add_option("--distractors", options->distractors,
+                   "Comma-separated: person (torso, head and the other arm 150-400 mm behind the "
+                   "hand), table (things on a table 100-300 mm from the hand); default none")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"person", "table"}));
 
   CLI::App* training = sub->add_subcommand(
       "training", "Write a training set (depth, colour, labels in the sequence format) to DIR");
@@ -120,6 +135,14 @@ Command addSynthCommand(CLI::App& app) {
       ->required()
       ->check(CLI::Range(1, 10000000));
   training->add_option("--seed", options->seed, "Seed of everything (default 1)");
+  training
+      ->add_option("--person", options->person,
+                   "Share of images with a person behind the hand, 0 to 1 (default 0)")
+      ->check(CLI::Range(0.0, 1.0));
+  training
+      ->add_option("--table-objects", options->table_objects,
+                   "Share of images with a table that get things on it, 0 to 1 (default 0)")
+      ->check(CLI::Range(0.0, 1.0));
 
   return [options, benchmark, training] {
     if (benchmark->parsed()) return runBenchmark(*options);

@@ -59,6 +59,22 @@ Status RenderScene::validate() const {
         checkFinite("cam_from_object.translation", cam_from_object.translation));
     HOTRACK_RETURN_IF_ERROR(checkRotation("cam_from_object.rotation", cam_from_object.rotation));
   }
+  for (std::size_t i = 0; i < clutter.size(); ++i) {
+    const std::string name = "clutter[" + std::to_string(i) + "]";
+    const RenderClutter& c = clutter[i];
+    if (c.shape.shape == ObjectShape::kNone)
+      return invalidArgument("scene." + name + ".shape: must be a box, cylinder or sphere");
+    const Status shape_status = c.shape.validate();
+    if (!shape_status.ok())
+      return Status(shape_status.code(), "scene." + name + "." + shape_status.message());
+    HOTRACK_RETURN_IF_ERROR(checkFinite(name + ".cam_from_shape.translation",
+                                        c.cam_from_shape.translation));
+    HOTRACK_RETURN_IF_ERROR(checkRotation(name + ".cam_from_shape.rotation",
+                                          c.cam_from_shape.rotation));
+    if (c.label != PartLabel::kBackground && c.label != PartLabel::kArm)
+      return invalidArgument("scene." + name + ".label = " + partLabelName(c.label) +
+                             ": must be background or arm");
+  }
   for (std::size_t i = 0; i < planes.size(); ++i) {
     const std::string name = "planes[" + std::to_string(i) + "]";
     const RenderPlane& plane = planes[i];
@@ -110,6 +126,11 @@ Status buildScenePrimitives(const RenderScene& scene, HandKinematics* kinematics
   if (scene.object.shape != ObjectShape::kNone) {
     RenderPrimitive p = objectPrimitive(scene.object, scene.cam_from_object);
     setLook(&p, PartLabel::kObject, scene.object_bgr);
+    out->push_back(p);
+  }
+  for (const RenderClutter& c : scene.clutter) {
+    RenderPrimitive p = objectPrimitive(c.shape, c.cam_from_shape);
+    setLook(&p, c.label, c.bgr);
     out->push_back(p);
   }
   for (const RenderPlane& plane : scene.planes) {

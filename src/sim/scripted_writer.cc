@@ -5,6 +5,7 @@
 #include <string>
 
 #include "hotrack/synth.h"
+#include "sim/distractors.h"
 #include "sim/scripted_geometry.h"
 #include "sim/synth_random.h"
 
@@ -15,6 +16,7 @@ namespace {
 
 // Stream identifiers of deriveSeed, so that no two uses of the user's seed coincide.
 constexpr std::uint64_t kBenchmarkNoiseStream = 0x4245'4E43'484E'0000ull;  // + kind
+constexpr std::uint64_t kBenchmarkClutterStream = 0x4245'4E43'484E'1000ull;  // + kind
 
 std::string number(double v) {
   std::ostringstream out;
@@ -93,6 +95,33 @@ Status writeBenchmarkSequence(BenchmarkSequence kind, const std::string& dir,
   noise.enabled = options.noise && noise.enabled;
   if (noise.focal_length_px <= 0) noise.focal_length_px = options.camera.fx;
 
+  // Distractors: placed once, clear of the hand and object at every 5th frame.
+  std::vector<RenderPlane> planes = script->planes();
+  std::vector<RenderClutter> clutter;
+  if (options.distractor_person || options.distractor_table) {
+    std::vector<internal::KeepOut> keep_out;
+    HandKinematics kin;
+    for (int i = 0; i < info.frames; i += 5) {
+      auto state = script->stateAt(i / options.fps);
+      if (!state) return state.status();
+      HOTRACK_RETURN_IF_ERROR(script->handModel().evaluate(state->hand_pose, &kin, false));
+      auto scene = script->sceneAt(i / options.fps);
+      if (!scene) return scene.status();
+      internal::appendKeepOut(kin, scene->forearm_length_mm, scene->forearm_width_mm,
+                              script->object(), state->cam_from_object, &keep_out);
+    }
+    internal::SynthRng rng(internal::deriveSeed(
+        options.seed, kBenchmarkClutterStream + static_cast<std::uint64_t>(kind), 0));
+    // A right hand held up by a person facing the camera is on the image's left of the body.
+    const bool hand_right = script->handModel().side() == HandSide::kLeft;
+    // The other arm is background here: a finder that keeps it has kept the wrong arm.
+    if (options.distractor_person)
+      internal::addPerson(keep_out, hand_right, PartLabel::kBackground, &rng, &clutter);
+    if (options.distractor_table)
+      internal::addTableObjects(keep_out, options.camera, script->objectBgr(), &rng, &planes,
+                                &clutter);
+  }
+
   PointTable table;
   table.extra_columns = benchmarkExtraColumns();
   RgbdFrame frame;
@@ -103,6 +132,8 @@ Status writeBenchmarkSequence(BenchmarkSequence kind, const std::string& dir,
     const double t = i / options.fps;
     auto scene = script->sceneAt(t);
     if (!scene) return scene.status().withContext(name + " frame " + std::to_string(i));
+    scene->planes = planes;
+    scene->clutter = clutter;
     HOTRACK_RETURN_IF_ERROR(renderer->render(*scene, &frame, &labels)
                                 .withContext(name + " frame " + std::to_string(i)));
     clean_depth.assign(frame.depthData(), frame.depthData() + pixels);

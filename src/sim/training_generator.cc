@@ -11,6 +11,7 @@
 #include <string>
 
 #include "hotrack/synth.h"
+#include "sim/distractors.h"
 #include "sim/scripted_geometry.h"
 #include "sim/synth_random.h"
 
@@ -21,6 +22,7 @@ namespace {
 
 constexpr std::uint64_t kTrainingPoseStream = 0x5452'4149'4E00'0001ull;
 constexpr std::uint64_t kTrainingNoiseStream = 0x5452'4149'4E00'0002ull;
+constexpr std::uint64_t kTrainingClutterStream = 0x5452'4149'4E00'0003ull;
 constexpr double kPi = 3.14159265358979323846;
 
 std::string number(double v) {
@@ -158,6 +160,12 @@ Status TrainingSetOptions::validate() const {
                            ": must be in [0, 1]");
   if (!(object_probability >= 0 && object_probability <= 1))
     return invalidArgument("object_probability = " + number(object_probability) +
+                           ": must be in [0, 1]");
+  if (!(person_probability >= 0 && person_probability <= 1))
+    return invalidArgument("person_probability = " + number(person_probability) +
+                           ": must be in [0, 1]");
+  if (!(table_objects_probability >= 0 && table_objects_probability <= 1))
+    return invalidArgument("table_objects_probability = " + number(table_objects_probability) +
                            ": must be in [0, 1]");
   if (!(table_probability >= 0 && table_probability <= 1))
     return invalidArgument("table_probability = " + number(table_probability) +
@@ -350,8 +358,26 @@ Status TrainingImageGenerator::generate(std::int64_t index, TrainingImage* out) 
     // Every configuration met the hand: keep the last hand pose without an object.
     scene.object = ObjectShapeSpec();
   }
-  if (rng.bernoulli(o.table_probability)) {
+  const bool has_table = rng.bernoulli(o.table_probability);
+  if (has_table) {
     HOTRACK_RETURN_IF_ERROR(addTable(model, scene, &m.kinematics, &rng, &scene.planes));
+  }
+  // Distractors draw from a stream of their own, so that sets without them are unchanged.
+  internal::SynthRng clutter_rng(
+      internal::deriveSeed(o.seed, kTrainingClutterStream, std::uint64_t(index)));
+  const bool person = clutter_rng.bernoulli(o.person_probability);
+  const bool objects = has_table && clutter_rng.bernoulli(o.table_objects_probability);
+  if (person || objects) {
+    HOTRACK_RETURN_IF_ERROR(model.evaluate(scene.hand_pose, &m.kinematics, false));
+    std::vector<internal::KeepOut> keep_out;
+    internal::appendKeepOut(m.kinematics, scene.forearm_length_mm, scene.forearm_width_mm,
+                            scene.object, scene.cam_from_object, &keep_out);
+    if (person)
+      internal::addPerson(keep_out, clutter_rng.bernoulli(0.5), PartLabel::kArm, &clutter_rng,
+                          &scene.clutter);
+    if (objects)
+      internal::addTableObjects(keep_out, cam, scene.object_bgr, &clutter_rng, &scene.planes,
+                                &scene.clutter);
   }
 
   HOTRACK_RETURN_IF_ERROR(m.renderer.render(scene, &out->frame, &out->labels));

@@ -31,6 +31,26 @@ TEST(SynthCommand, BenchmarkWritesTheSixSequences) {
   }
 }
 
+TEST(SynthCommand, BenchmarkWithDistractorsDrawsMoreInTheDepthCut) {
+  TempDir scratch("cli-synth"), plain("cli-synth-plain"), busy("cli-synth-busy");
+  CliRun run = runCli("synth benchmark --out '" + plain.path() + "' --frames 1 --noise off",
+                      scratch);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  run = runCli("synth benchmark --out '" + busy.path() +
+                   "' --frames 1 --noise off --distractors person,table",
+               scratch);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  auto a = hotrack::ImageSequenceSource::open(plain.file("Rigid"));
+  auto b = hotrack::ImageSequenceSource::open(busy.file("Rigid"));
+  ASSERT_TRUE(a.ok() && b.ok());
+  hotrack::RgbdFrame fa, fb;
+  ASSERT_TRUE((*a)->read(0, &fa).ok() && (*b)->read(0, &fb).ok());
+  int nearer = 0;
+  for (int i = 0; i < fa.width() * fa.height(); ++i)
+    nearer += fb.depthData()[i] > 0 && fb.depthData()[i] + 20 < fa.depthData()[i];
+  EXPECT_GT(nearer, 2000) << "a person and things on a table come in front of the wall";
+}
+
 TEST(SynthCommand, TrainingWritesASet) {
   TempDir scratch("cli-synth"), dir("cli-synth-train");
   const CliRun run =
@@ -57,6 +77,12 @@ TEST(SynthCommand, BadCommandLinesFailWithAMessage) {
   EXPECT_NE(run.err.find("--count"), std::string::npos) << run.err;
   run = runCli("synth training --out /tmp/x --count 0", scratch);
   EXPECT_NE(run.exit_code, 0);
+  run = runCli("synth benchmark --out /tmp/x --distractors person,sofa", scratch);
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.err.find("sofa"), std::string::npos) << run.err;
+  run = runCli("synth training --out /tmp/x --count 2 --person 1.5", scratch);
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.err.find("--person"), std::string::npos) << run.err;
   // A directory that cannot be created: a library error, exit 1, on stderr.
   TempDir blocked("cli-synth-blocked");
   hotrack_test::writeTextFile(blocked.file("file"), "not a directory");

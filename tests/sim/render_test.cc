@@ -620,6 +620,33 @@ void expectRejected(const RenderScene& scene, const std::string& field) {
   EXPECT_FALSE(renderer->render(scene, &frame, nullptr).ok()) << field;
 }
 
+// Clutter draws with its own label and depth, and hides what is behind it.
+TEST(Renderer, ClutterDrawsWithItsLabel) {
+  RenderScene scene;
+  scene.planes.push_back(RenderPlane());  // a wall at 900 mm
+  RenderClutter head;
+  head.shape.shape = ObjectShape::kSphere;
+  head.shape.size_mm = Eigen::Vector3d(200, 0, 0);
+  head.cam_from_shape.translation = Eigen::Vector3d(0, 0, 700);
+  scene.clutter.push_back(head);
+  RenderClutter arm = head;
+  arm.shape.shape = ObjectShape::kBox;
+  arm.shape.size_mm = Eigen::Vector3d(60, 60, 60);
+  arm.cam_from_shape.translation = Eigen::Vector3d(200, 0, 600);
+  arm.label = PartLabel::kArm;
+  scene.clutter.push_back(arm);
+  const CameraIntrinsics cam = testCamera();
+  const Rendered r = render(scene, cam);
+  const int cu = int(std::lround(cam.cx)), cv = int(std::lround(cam.cy));
+  EXPECT_NEAR(r.depth(cu, cv), 600, 1);  // the sphere's near pole
+  EXPECT_EQ(r.label(cu, cv), std::uint8_t(PartLabel::kBackground));
+  const Eigen::Vector2d box = cam.project(Eigen::Vector3d(200, 0, 570));
+  const int bu = int(std::lround(box.x())), bv = int(std::lround(box.y()));
+  EXPECT_NEAR(r.depth(bu, bv), 570, 1);
+  EXPECT_EQ(r.label(bu, bv), std::uint8_t(PartLabel::kArm));
+  EXPECT_NEAR(r.depth(5, 5), 900, 60);  // the wall around them
+}
+
 TEST(RenderScene, ValidateNamesTheField) {
   const HandModel model;
   RenderScene good;
@@ -664,6 +691,20 @@ TEST(RenderScene, ValidateNamesTheField) {
   s = good;
   s.hand_pose.translation.z() = std::nan("");
   expectRejected(s, "hand_pose.translation");
+  s = good;
+  s.clutter.emplace_back();
+  expectRejected(s, "clutter[0].shape");
+  s.clutter[0].shape.shape = ObjectShape::kSphere;
+  s.clutter[0].shape.size_mm.x() = -3;
+  expectRejected(s, "clutter[0].object.size_mm[0]");
+  s.clutter[0].shape.size_mm.x() = 30;
+  s.clutter[0].cam_from_shape.translation.y() = std::nan("");
+  expectRejected(s, "clutter[0].cam_from_shape.translation");
+  s.clutter[0].cam_from_shape.translation.y() = 0;
+  s.clutter[0].label = PartLabel::kPalm;
+  expectRejected(s, "clutter[0].label");
+  s.clutter[0].label = PartLabel::kArm;
+  EXPECT_TRUE(s.validate().ok()) << s.validate().toString();
   // Without a hand model the hand pose is not looked at; with shape none neither is the object.
   s = good;
   s.hand_model = nullptr;

@@ -193,6 +193,48 @@ TEST(TrainingGenerator, TablesLieUnderTheHandInsideTheDepthCut) {
   EXPECT_NE(with.validate().message().find("table_probability"), std::string::npos);
 }
 
+// A person behind the hand and things on the table: more background in the depth cut, the
+// hand's own pixels untouched (nothing is placed in front of or into it), the other arm "arm".
+TEST(TrainingGenerator, DistractorsAddBackgroundAndLeaveTheHandAlone) {
+  TrainingSetOptions with = smallOptions(), without = smallOptions();
+  with.noise = without.noise = false;
+  with.table_probability = without.table_probability = 1.0;
+  with.person_probability = 1.0;
+  with.table_objects_probability = 1.0;
+  auto a = TrainingImageGenerator::create(with);
+  auto b = TrainingImageGenerator::create(without);
+  ASSERT_TRUE(a.ok() && b.ok());
+  TrainingImage busy, bare;
+  int more_background = 0, hand_changed = 0, hand_total = 0;
+  for (int i = 0; i < 16; ++i) {
+    ASSERT_TRUE(a->generate(i, &busy).ok());
+    ASSERT_TRUE(b->generate(i, &bare).ok());
+    const std::uint16_t* dt = busy.frame.depthData();
+    const std::uint16_t* db = bare.frame.depthData();
+    int near_busy = 0;
+    for (std::size_t p = 0; p < busy.labels.size(); ++p) {
+      const bool hand_part = bare.labels[p] >= std::uint8_t(PartLabel::kPalm) &&
+                             bare.labels[p] <= std::uint8_t(PartLabel::kLittle);
+      if (hand_part) {
+        ++hand_total;
+        hand_changed += busy.labels[p] != bare.labels[p] || dt[p] != db[p];
+      }
+      // Distractor pixels: background or arm nearer than what the bare image has there.
+      const bool rest = busy.labels[p] == std::uint8_t(PartLabel::kBackground) ||
+                        busy.labels[p] == std::uint8_t(PartLabel::kArm);
+      near_busy += rest && dt[p] > 0 && (db[p] == 0 || dt[p] + 20 < db[p]);
+    }
+    if (near_busy > 500) ++more_background;
+  }
+  EXPECT_GE(more_background, 12);
+  EXPECT_LT(hand_changed, hand_total / 200) << "distractors hid or replaced hand pixels";
+  with.person_probability = -0.1;
+  EXPECT_NE(with.validate().message().find("person_probability"), std::string::npos);
+  with.person_probability = 0;
+  with.table_objects_probability = 2;
+  EXPECT_NE(with.validate().message().find("table_objects_probability"), std::string::npos);
+}
+
 // The forearm may come toward the camera (as in Grasp1, where it does at up to 29°), but never
 // more than about 37° (z > −0.6), where it would hide the hand.
 TEST(TrainingGenerator, ForearmsComeTowardTheCameraWithinALimit) {
