@@ -11,6 +11,8 @@
 #   CONFIGS="full no-semantic" bash scripts/accuracy.sh
 #   EXTRA_FLAGS="--labels forest" CONFIGS="full no-semantic" bash scripts/accuracy.sh OUT
 #                                               # flags added to every configuration's run
+#   SYNTH_FLAGS="--seed 11 --distractors person,table" bash scripts/accuracy.sh OUT
+#                                               # flags of the sequences' synth (a new OUT)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 hotrack=${HOTRACK:-"${BUILD_DIR:-$root/build}/bin/hotrack"}
@@ -45,7 +47,8 @@ flags_of() {
 
 mkdir -p "$out"
 if [ ! -f "$out/sequences/Pinch/sequence.yaml" ] || [ "${REGENERATE:-0}" = 1 ]; then
-  "$hotrack" synth benchmark --out "$out/sequences" --frames "$frames"
+  # shellcheck disable=SC2086  # SYNTH_FLAGS is a list of flags
+  "$hotrack" synth benchmark --out "$out/sequences" --frames "$frames" ${SYNTH_FLAGS:-}
 fi
 sequences=(Rigid Rotate Occlusion Grasp1 Grasp2 Pinch)
 summary="$out/ablation.txt"

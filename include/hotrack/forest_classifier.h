@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "hotrack/export.h"
+#include "hotrack/hand_region.h"
 #include "hotrack/hand_model.h"
 #include "hotrack/part_classifier.h"
 #include "hotrack/segmentation.h"
@@ -70,7 +71,7 @@ HOTRACK_EXPORT int labelledForeground(const RgbdFrameView& frame, const std::uin
 /// one, P(part) = P(hand) · P(part | hand) from layer two (what layer two calls "not hand" goes
 /// to background); object pixels (PartClassifierInput::object_mask) get "object" with
 /// probability 1.
-class HOTRACK_EXPORT ForestClassifier final : public PartClassifier {
+class HOTRACK_EXPORT ForestClassifier final : public PartClassifier, public HandLikelihood {
  public:
   /// Loads the six forests. Errors name the file and what is wrong with it (missing,
   /// truncated, corrupt, wrong version or endianness, the wrong layer or viewpoint).
@@ -81,6 +82,11 @@ class HOTRACK_EXPORT ForestClassifier final : public PartClassifier {
   /// Without a previous rotation (the first frame, after a loss) every viewpoint forest runs
   /// and the most confident one (the largest mean top probability) is kept.
   Status classify(const PartClassifierInput& input, PartHistograms* out) override;
+  /// Layer one's P(hand) of the given pixels (HandLikelihood, for the hand finder's
+  /// candidates). Errors: null pointers, a negative count, a pixel outside the camera's image,
+  /// an invalid camera.
+  Status handProbability(const float* depth_mm, const CameraIntrinsics& camera, const int* xs,
+                         const int* ys, int count, float* out) override;
   const char* name() const override { return "forest"; }
 
   /// Re-reads the forests for the other hand (a left hand uses mirrored features). On an error

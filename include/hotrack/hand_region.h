@@ -81,6 +81,10 @@ struct HOTRACK_EXPORT HandRegionOptions {
   /// An object-coloured component apart from the hand smaller than this is a speck, not the
   /// object; mm², 0 to 1e6, default 400 (a 20 mm face; a 50 mm cube shows 2500–4000).
   double min_object_area_mm2 = 400.0;
+  /// The tracker scores frame-alone candidates also by its part classifier's hand probability
+  /// when the classifier offers one (the forests' layer one: HandLikelihood); default true.
+  /// Oracle labels offer none.
+  bool score_by_classifier = true;
 
   /// ok, or an error naming the field ("hand_region.depth_jump_mm = 0: must be 1 to 500").
   Status validate() const;
@@ -120,10 +124,26 @@ struct HOTRACK_EXPORT HandRegion {
   double score = 0;       ///< the chosen candidate's score (higher is better; 0 with a hint)
 };
 
+/// How hand-like pixels look to a per-pixel classifier, for scoring hand candidates by more
+/// than size and nearness (issue 18 §1). ForestClassifier implements it with its first layer.
+class HOTRACK_EXPORT HandLikelihood {
+ public:
+  virtual ~HandLikelihood() = default;
+  /// Writes P(hand) in [0, 1] of pixels (xs[i], ys[i]), i < count, of `depth_mm` (camera.width
+  /// × camera.height, mm, 0 = no reading) to out[i]. Errors name what is wrong.
+  virtual Status handProbability(const float* depth_mm, const CameraIntrinsics& camera,
+                                 const int* xs, const int* ys, int count, float* out) = 0;
+};
+
 /// The hand-finding stage with its buffers (reuse one per stream; it allocates only when the
 /// frame grows).
 class HOTRACK_EXPORT HandRegionFinder {
  public:
+  /// Scores the frame-alone candidates also by `likelihood`'s mean P(hand) over (a sample of)
+  /// each candidate's extremity; nullptr (default): size and nearness only. Not owned; it must
+  /// outlive the finder's use of it. A likelihood error leaves that candidate unscored by it.
+  void setLikelihood(HandLikelihood* likelihood) { likelihood_ = likelihood; }
+
   /// Finds the hand among the pixels > 0 of hand_depth_mm and object_depth_mm (mm, width ×
   /// height of the camera, 0 = not foreground) inside `roi`, and zeroes the pixels of both that
   /// are not kept (object_mask, when not null, is zeroed with object_depth_mm). When no hand is
@@ -134,6 +154,9 @@ class HOTRACK_EXPORT HandRegionFinder {
               std::uint8_t* object_mask, HandRegion* region);
 
  private:
+  HandLikelihood* likelihood_ = nullptr;
+  std::vector<int> sample_xs_, sample_ys_;  // a candidate's sampled pixels (image coordinates)
+  std::vector<float> sample_p_;
   std::vector<std::int32_t> labels_;  // component per pixel (roi-relative), -1 none
   std::vector<std::int32_t> queue_;
   std::vector<float> walk_mm_;        // geodesic distance from the arm's roots, mm

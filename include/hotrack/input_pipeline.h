@@ -61,6 +61,10 @@ class HOTRACK_EXPORT InputPipeline {
   Status process(const RgbdFrameView& frame, const CameraIntrinsics& camera,
                  const InputOptions& options);
 
+  /// The hand finder's candidate scoring by a classifier (HandRegionFinder::setLikelihood);
+  /// nullptr (default): size and nearness only. Not owned.
+  void setHandLikelihood(HandLikelihood* likelihood) { finder_.setLikelihood(likelihood); }
+
   const SegmentedFrame& segmented() const { return segmented_; }
   /// The hand found by the last segment().
   const HandRegion& handRegion() const { return region_; }

@@ -123,6 +123,7 @@ struct ForestClassifier::Impl {
   // Per-frame scratch, reused.
   std::vector<std::int32_t> xs, ys;          // foreground pixels
   std::vector<float> layer1;                 // n × 3
+  std::vector<float> likelihood;             // handProbability's layer one, count × 3
   std::vector<std::int32_t> hand_xs, hand_ys;
   std::vector<int> hand_index;               // into xs of each hand pixel
   std::vector<float> layer2, candidate;      // m × 7
@@ -220,6 +221,30 @@ Status ForestClassifier::setHandSide(HandSide side) {
   if (!other) return other.status().withContext("forest.hand_side");
   (*other)->impl_->forced = impl_->forced;
   std::swap(impl_, (*other)->impl_);
+  return Status();
+}
+
+Status ForestClassifier::handProbability(const float* depth_mm, const CameraIntrinsics& camera,
+                                         const int* xs, const int* ys, int count, float* out) {
+  if (count < 0) return invalidArgument("forest hand probability: count " +
+                                        std::to_string(count) + " is negative");
+  if (count == 0) return Status();
+  if (depth_mm == nullptr || xs == nullptr || ys == nullptr || out == nullptr)
+    return invalidArgument("forest hand probability: a null depth, pixel or output pointer");
+  HOTRACK_RETURN_IF_ERROR(camera.validate().withContext("forest hand probability"));
+  for (int i = 0; i < count; ++i) {
+    if (xs[i] < 0 || ys[i] < 0 || xs[i] >= camera.width || ys[i] >= camera.height)
+      return invalidArgument("forest hand probability: pixel (" + std::to_string(xs[i]) + ", " +
+                             std::to_string(ys[i]) + ") is outside the " +
+                             std::to_string(camera.width) + "x" +
+                             std::to_string(camera.height) + " image");
+  }
+  Impl& s = *impl_;
+  const ForestDepth depth{depth_mm, camera.width, camera.height, static_cast<float>(camera.fx),
+                          static_cast<float>(camera.fy), {}};
+  s.likelihood.resize(std::size_t(count) * internal::kHandArmClasses);
+  s.hand_arm.classify(depth, xs, ys, count, s.likelihood.data());
+  for (int i = 0; i < count; ++i) out[i] = s.likelihood[std::size_t(i) * internal::kHandArmClasses + 2];
   return Status();
 }
 

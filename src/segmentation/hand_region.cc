@@ -13,6 +13,13 @@ inline namespace HOTRACK_ABI_NAMESPACE {
 
 namespace {
 
+// Extremity pixels per candidate given to the likelihood (its cost is per pixel).
+constexpr int kLikelihoodSamples = 256;
+// The likelihood's weight in the candidate score: mean P(hand) 0.5 scores 0, 0.05 scores
+// −kLikelihoodWeight · 2.3, as much as a candidate 10 times too large or too small would
+// lose by its area at weight 1.
+constexpr double kLikelihoodWeight = 1.0;
+
 Status checkRange(const char* field, double value, double lo, double hi) {
   if (!(value >= lo && value <= hi))
     return internal::fieldError(field, value,
@@ -243,6 +250,9 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
       const double tip_r2 = hand_length * hand_length;
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
       double count = 0, area = 0;
+      // Every stride-th extremity pixel goes to the likelihood: at most about kLikelihoodSamples.
+      const int stride = std::max(1, components_[c].pixels / kLikelihoodSamples);
+      sample_xs_.clear(), sample_ys_.clear();
       for (std::size_t i = 0; i < n; ++i) {
         if (labels_[i] != c) continue;
         const float d = depthAt(i);
@@ -250,15 +260,33 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
         if (rooted && (point(i, d) - tip).squaredNorm() > tip_r2) continue;
         if (!isHand(i)) continue;  // the object is walked through, not counted as hand
         sum += point(i, d);
+        if (likelihood_ != nullptr && int(count) % stride == 0) {
+          sample_xs_.push_back(int(i % rw) + rx);
+          sample_ys_.push_back(int(i / rw) + ry);
+        }
         count += 1;
         area += double(d) * d * inv_fx * inv_fy;
       }
       if (count < 1) continue;
       ++region->candidates;
       // A hand-sized extremity, near the camera: the hand is held up in front of what else is
-      // in view (torso, face, a wall); the depth counts most (a face is hand-sized).
-      const double score = -std::abs(std::log(area / hand_area)) -
-                           2.5 * (components_[c].near_mm - global_near) / slice_depth;
+      // in view (torso, face, a wall); the depth counts most (a face is hand-sized). With a
+      // likelihood, what looks like a hand to it: a fruit or a box on the table in front of
+      // the hand is hand-sized and nearer, but not hand-like.
+      double score = -std::abs(std::log(area / hand_area)) -
+                     2.5 * (components_[c].near_mm - global_near) / slice_depth;
+      if (!sample_xs_.empty()) {
+        sample_p_.resize(sample_xs_.size());
+        const Status scored = likelihood_->handProbability(
+            hand_depth_mm, camera, sample_xs_.data(), sample_ys_.data(),
+            int(sample_xs_.size()), sample_p_.data());
+        if (scored.ok()) {
+          double mean = 0;
+          for (float p : sample_p_) mean += double(p);
+          mean /= double(sample_p_.size());
+          score += kLikelihoodWeight * std::log(std::max(mean, 0.02) / 0.5);
+        }
+      }
       if (score > best_score) {
         best_score = score;
         chosen = c;

@@ -286,6 +286,9 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
     hint.object_centre_mm = previous.object * (sum / double(object_model.localGaussians().size()));
     hint.has_object_centre = hint.object_centre_mm.allFinite() && hint.object_centre_mm.z() > 0;
   }
+  input.setHandLikelihood(options.input.hand_region.score_by_classifier
+                              ? dynamic_cast<HandLikelihood*>(classifier.get())
+                              : nullptr);
   HOTRACK_RETURN_IF_ERROR(input.segment(frame, camera, options.input, hint));
   result->ms.segment = msSince(t);
 

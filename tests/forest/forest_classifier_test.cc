@@ -305,5 +305,37 @@ TEST(ForestClassifier, BadInputGivesAnErrorAndStaysUsable) {
   EXPECT_TRUE((*classifier)->classify(scene.input(), &out).ok());
 }
 
+// HandLikelihood: layer one's P(hand) of the pixels asked for; bad input is an error that
+// names it and changes nothing.
+TEST(ForestClassifier, HandProbabilityIsLayerOnesHandAndChecksItsInput) {
+  hotrack_test::TempDir dir("forest_classifier_likelihood");
+  writeForests(dir.path(), constantTree({0.1f, 0.3f, 0.6f}));
+  ForestClassifierOptions options;
+  options.model_dir = dir.path();
+  auto classifier = ForestClassifier::load(options);
+  ASSERT_TRUE(classifier.ok()) << classifier.status().toString();
+  Scene scene;
+  HandLikelihood& likelihood = **classifier;
+  const int xs[2] = {12, 15}, ys[2] = {12, 18};
+  float p[2] = {-1, -1};
+  ASSERT_TRUE(likelihood.handProbability(scene.depth.data(), scene.camera, xs, ys, 2, p).ok());
+  EXPECT_FLOAT_EQ(p[0], 0.6f);
+  EXPECT_FLOAT_EQ(p[1], 0.6f);
+  EXPECT_TRUE(likelihood.handProbability(scene.depth.data(), scene.camera, xs, ys, 0, p).ok());
+  const int outside[1] = {Scene::kW};
+  Status s = likelihood.handProbability(scene.depth.data(), scene.camera, outside, ys, 1, p);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("outside"), std::string::npos) << s.toString();
+  s = likelihood.handProbability(nullptr, scene.camera, xs, ys, 2, p);
+  EXPECT_NE(s.message().find("null"), std::string::npos) << s.toString();
+  s = likelihood.handProbability(scene.depth.data(), scene.camera, xs, ys, -1, p);
+  EXPECT_NE(s.message().find("negative"), std::string::npos) << s.toString();
+  CameraIntrinsics bad = scene.camera;
+  bad.fx = -1;
+  EXPECT_FALSE(likelihood.handProbability(scene.depth.data(), bad, xs, ys, 2, p).ok());
+  // Still usable.
+  EXPECT_TRUE(likelihood.handProbability(scene.depth.data(), scene.camera, xs, ys, 2, p).ok());
+}
+
 }  // namespace
 }  // namespace hotrack

@@ -5,6 +5,7 @@
 // (docs/accuracy.md). Each frame is searched from the frame alone (no hint): the hardest case,
 // the tracker's first frame.
 #include <gtest/gtest.h>
+#include <hotrack/forest_classifier.h>
 #include <hotrack/input_overlay.h>
 #include <hotrack/input_pipeline.h>
 #include <hotrack/render.h>
@@ -61,12 +62,14 @@ void scoreFrame(const hotrack::RgbdFrame& frame, const std::vector<std::uint8_t>
   }
 }
 
-Score run(hotrack::BenchmarkSequence kind, bool find_hand, const std::string& dir) {
+Score run(hotrack::BenchmarkSequence kind, bool find_hand, const std::string& dir,
+          hotrack::HandLikelihood* likelihood = nullptr) {
   auto source = hotrack::ImageSequenceSource::open(dir);
   EXPECT_TRUE(source.ok()) << source.status().toString();
   Score score;
   if (!source.ok()) return score;
   hotrack::InputPipeline pipeline;
+  pipeline.setHandLikelihood(likelihood);
   const hotrack::InputOptions options = inputOptions((*source)->info(), find_hand);
   hotrack::HandRegionHint hint;  // the hand's size only, as on the tracker's first frame
   hint.scale = (*source)->info().hand_scale;
@@ -91,7 +94,7 @@ Score run(hotrack::BenchmarkSequence kind, bool find_hand, const std::string& di
                                                  pipeline.handRegion(), (*source)->intrinsics());
         if (picture.ok())
           cv::imwrite(std::string(pictures) + "/" + hotrack::benchmarkSequenceName(kind) + "_" +
-                          (find_hand ? "on_" : "off_") + std::to_string(i) + ".png",
+                          (!find_hand ? "off_" : likelihood ? "forest_" : "on_") + std::to_string(i) + ".png",
                       *picture);
       }
     }
@@ -112,27 +115,34 @@ TEST(DistractorScenes, TheHandIsFoundInFrontOfAPersonAndBesideATable) {
   options.distractor_person = true;
   options.distractor_table = true;
   options.write_color = true;
-  Score on_all, off_all;
+  // The forests' layer one scores the candidates too, as in the tracker with forests
+  // (HOTRACK_FOREST_DIR picks other forests).
+  hotrack::ForestClassifierOptions forest_options;
+  auto forest = hotrack::ForestClassifier::load(forest_options);
+  ASSERT_TRUE(forest.ok()) << forest.status().toString();
+  Score on_all, off_all, forest_all;
+  auto add = [](const Score& s, Score* all) {
+    all->kept += s.kept, all->wrong += s.wrong, all->hand += s.hand;
+    all->hand_kept += s.hand_kept;
+  };
   for (BenchmarkSequence kind : hotrack::allBenchmarkSequences()) {
     const std::string name = hotrack::benchmarkSequenceName(kind);
     const std::string dir = tempDir(name);
     ASSERT_TRUE(hotrack::writeBenchmarkSequence(kind, dir, options).ok());
     const Score on = run(kind, true, dir), off = run(kind, false, dir);
-    std::printf("%-9s finder on: %5.1f %% of kept pixels background, %5.1f %% of hand kept | "
-                "off: %5.1f %%, %5.1f %%\n",
-                name.c_str(), 100 * on.wrongShare(), 100 * on.handShare(), 100 * off.wrongShare(),
-                100 * off.handShare());
-    for (Score* all : {&on_all, &off_all}) {
-      const Score& s = all == &on_all ? on : off;
-      all->kept += s.kept, all->wrong += s.wrong, all->hand += s.hand;
-      all->hand_kept += s.hand_kept;
-    }
+    const Score with_forest = run(kind, true, dir, forest->get());
+    std::printf("%-9s background kept / hand kept: finder %5.1f %% / %5.1f %%, with layer one "
+                "%5.1f %% / %5.1f %%, no finder %5.1f %% / %5.1f %%\n",
+                name.c_str(), 100 * on.wrongShare(), 100 * on.handShare(),
+                100 * with_forest.wrongShare(), 100 * with_forest.handShare(),
+                100 * off.wrongShare(), 100 * off.handShare());
+    add(on, &on_all), add(off, &off_all), add(with_forest, &forest_all);
     std::filesystem::remove_all(dir);
   }
-  std::printf("all six     finder on: %5.1f %% background kept, %5.1f %% of hand kept | off: "
-              "%5.1f %%, %5.1f %%\n",
-              100 * on_all.wrongShare(), 100 * on_all.handShare(), 100 * off_all.wrongShare(),
-              100 * off_all.handShare());
+  std::printf("all six   background kept / hand kept: finder %5.1f %% / %5.1f %%, with layer one "
+              "%5.1f %% / %5.1f %%, no finder %5.1f %% / %5.1f %%\n",
+              100 * on_all.wrongShare(), 100 * on_all.handShare(), 100 * forest_all.wrongShare(),
+              100 * forest_all.handShare(), 100 * off_all.wrongShare(), 100 * off_all.handShare());
   // The scene does put distractors in the depth cut: without the finder they are kept.
   EXPECT_GT(off_all.wrongShare(), 0.5);
   // Issue 18's goal is at most 5 % background and the whole hand; from the frame alone the

@@ -245,6 +245,51 @@ TEST(HandRegion, AHandCutInTwoByItsObjectKeepsBothPieces) {
   EXPECT_GT(region.centre_mm.z(), 490);
 }
 
+// A likelihood that calls pixels right of column `split` hand-like and the rest not.
+class SplitLikelihood final : public hotrack::HandLikelihood {
+ public:
+  explicit SplitLikelihood(int split) : split_(split) {}
+  hotrack::Status handProbability(const float*, const CameraIntrinsics&, const int* xs,
+                                  const int*, int count, float* out) override {
+    ++calls;
+    for (int i = 0; i < count; ++i) out[i] = xs[i] < split_ ? 0.9f : 0.05f;
+    return hotrack::Status();
+  }
+  int calls = 0;
+
+ private:
+  int split_;
+};
+
+TEST(HandRegion, TheLikelihoodTurnsTheChoiceFromANearerBlob) {
+  auto build = [](Scene* s) {
+    s->hand(90, 120, 520);
+    s->band(90, 239, 560, 90, 150, 525, 14);  // its forearm from the image's bottom
+    s->rect(210, 95, 260, 145, 420.0f);       // a box on the table, nearer and hand-sized
+  };
+  Scene plain;
+  build(&plain);
+  HandRegionFinder finder;
+  HandRegion region;
+  ASSERT_TRUE(finder.find(plain.camera, plain.all(), {}, {}, plain.depth.data(),
+                          plain.object.data(), nullptr, &region).ok());
+  ASSERT_TRUE(region.found);
+  EXPECT_GT(region.centre_mm.x(), 0) << "without a likelihood the nearer box is taken";
+  Scene scored;
+  build(&scored);
+  SplitLikelihood likelihood(170);
+  finder.setLikelihood(&likelihood);
+  ASSERT_TRUE(finder.find(scored.camera, scored.all(), {}, {}, scored.depth.data(),
+                          scored.object.data(), nullptr, &region).ok());
+  ASSERT_TRUE(region.found);
+  EXPECT_GE(likelihood.calls, 2);
+  EXPECT_LT(region.centre_mm.x(), 0) << "the hand-like candidate is taken";
+  double wrong = 0, kept = 0;
+  scored.score(&wrong, &kept);
+  EXPECT_GE(kept, 0.95);
+  finder.setLikelihood(nullptr);
+}
+
 TEST(HandRegion, HintTooFarSearchesTheFrameAlone) {
   Scene s;
   s.hand(160, 120, 500);
