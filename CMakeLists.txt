@@ -37,6 +37,15 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(Threads REQUIRED)
 # Highway: portable SIMD with run-time dispatch for the energy kernels (Debian libhwy-dev).
 find_package(hwy REQUIRED)
+# tinygltf (Debian libtinygltf-dev): reads the skinned glTF 2.0 hand mesh (src/sim/mesh_hand.cc).
+# Only its header is used, compiled once into the library (src/sim/tinygltf_impl.cc) without
+# image support, so neither the library nor its users link Debian's libtinygltf.so; its JSON
+# parser is nlohmann-json (a header, too).
+find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h)
+if(NOT TINYGLTF_INCLUDE_DIR)
+  message(FATAL_ERROR "tiny_gltf.h not found: install libtinygltf-dev (scripts/setup.sh)")
+endif()
+find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(src)
 

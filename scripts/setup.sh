@@ -12,7 +12,8 @@ packages=(
   libbenchmark-dev
   libcli11-dev
   libhwy-dev
-  nlohmann-json3-dev  # summary.json and eval --json
+  nlohmann-json3-dev  # summary.json and eval --json; tinygltf's JSON parser
+  libtinygltf-dev  # tiny_gltf.h: the skinned glTF hand mesh (src/sim/mesh_hand.cc)
   libopenni2-dev  # the OpenNI2 capture example (examples/openni2), optional for the library
 )
 

@@ -33,6 +33,9 @@ target_link_libraries(hotrack_objects
   PUBLIC Eigen3::Eigen opencv_core
   PRIVATE opencv_imgproc opencv_imgcodecs Threads::Threads hwy::hwy hwy::hwy_contrib
           hotrack_warnings)
+# tinygltf and its JSON parser, header only and private: nothing of them reaches users.
+target_include_directories(hotrack_objects SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
+target_link_libraries(hotrack_objects PRIVATE nlohmann_json::nlohmann_json)
 if(HOTRACK_CLANG_TIDY_COMMAND)
   set_target_properties(hotrack_objects PROPERTIES CXX_CLANG_TIDY "${HOTRACK_CLANG_TIDY_COMMAND}")
 endif()
