@@ -13,6 +13,7 @@
 #include "hotrack/hand_model.h"
 #include "hotrack/input_overlay.h"
 #include "hotrack/input_pipeline.h"
+#include "hotrack/mesh_hand.h"
 #include "hotrack/object_model.h"
 #include "hotrack/opencv.h"
 #include "hotrack/optimizer.h"

@@ -4,7 +4,8 @@
 //
 // The hand is drawn as a SURFACE along the skeleton (capsules per phalanx, a rounded slab for
 // the palm, a capsule for the forearm), never as the tracker's Gaussians, so that no test
-// rewards the tracker's model for explaining itself.
+// rewards the tracker's model for explaining itself. With RenderScene::hand_mesh it is drawn as
+// a skinned triangle mesh instead (mesh_hand.h), a second geometry for training and testing.
 #pragma once
 
 #include <array>
@@ -31,6 +32,8 @@ struct RenderPlane {
   std::array<std::uint8_t, 3> bgr{{120, 130, 140}};  ///< albedo
 };
 
+class MeshHand;  // hotrack/mesh_hand.h
+
 /// What to draw in one frame.
 struct HOTRACK_EXPORT RenderScene {
   /// The hand's geometry (bone lengths and widths, side) and its pose. The renderer reads the
@@ -38,6 +41,10 @@ struct HOTRACK_EXPORT RenderScene {
   /// renders a hand that differs from the tracker's default model.
   const HandModel* hand_model = nullptr;  ///< nullptr: no hand (and no forearm)
   HandPose hand_pose;
+  /// Non-null: the hand (not its forearm) is drawn as this skinned mesh, posed by hand_model
+  /// and hand_pose (see mesh_hand.h), instead of the capsule surface. It must show the same
+  /// hand side as hand_model. Not owned; must outlive the render call.
+  const MeshHand* hand_mesh = nullptr;
   bool draw_forearm = true;
   double forearm_length_mm = 220.0;  ///< from the wrist towards the elbow; 0 to 600
   /// Width at the wrist, mm; 10 to 150. Not scaled with the model: set it with the hand's size.
@@ -51,6 +58,7 @@ struct HOTRACK_EXPORT RenderScene {
   std::vector<RenderPlane> planes;  ///< background planes (a table, a wall); may be empty
 
   /// ok, or an error naming the field out of range ("scene.forearm_length_mm = 700: …",
+  /// "scene.hand_mesh is a left hand, scene.hand_model a right one",
   /// "scene.planes[1].normal …", "scene.object.size_mm[2] …", "scene.hand_pose.rotation …").
   /// The hand pose is checked only with a hand model, the object only with a shape.
   Status validate() const;
@@ -71,6 +79,9 @@ struct HOTRACK_EXPORT RenderScene {
 ///   palm       the polygon through the knuckles (outside the index and little MCPs), the
 ///              thumb's CMC and the wrist (0.7 × the palm's breadth wide), swept by a sphere:
 ///              a rounded slab 0.32 × the palm's breadth thick (26 mm by default);
+///   mesh hand  (RenderScene::hand_mesh) its triangles rasterised at the pixel centres into the
+///              same z-buffer, so the nearer of mesh and primitives wins; labels from the mesh's
+///              skin, the skin colour, shading from the interpolated vertex normals;
 ///   forearm    a round cone from the wrist along the hand's −y, forearm_width_mm wide at the
 ///              wrist, 1.15 × that at its far end, flattened to 0.7 of its width along the
 ///              palm normal.

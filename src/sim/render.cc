@@ -1,12 +1,16 @@
 // The Renderer: one ray per pixel centre, primitive by primitive over each primitive's
-// screen-space box (its bounding sphere's projection), nearest hit kept in a z-buffer; then one
-// pass writes depth, shaded colour and labels.
+// screen-space box (its bounding sphere's projection), nearest hit kept in a z-buffer; a mesh
+// hand's triangles rasterised into the same z-buffer; then one pass writes depth, shaded colour
+// and labels.
 #include "hotrack/render.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "sim/mesh_hand_impl.h"
+#include "sim/mesh_hand_pose.h"
+#include "sim/render_mesh.h"
 #include "sim/render_primitives.h"
 #include "sim/render_scene.h"
 
@@ -25,12 +29,18 @@ struct Renderer::Impl {
   std::vector<double> ray_y;  // (v − cy) / fy per row
   std::vector<double> z;      // nearest hit so far, +inf for none
   std::vector<float> shade;   // cosine between the surface normal and the ray back to the camera
-  std::vector<int> owner;     // index of the nearest primitive, −1 for none
+  // Index of the nearest primitive, −1 for none; primitives.size() + label for the mesh hand.
+  std::vector<int> owner;
   std::vector<internal::RenderPrimitive> primitives;
   HandKinematics kinematics;
+  // The mesh hand's pose and posed vertices, reused frame after frame.
+  internal::MeshSkinTransforms mesh_transforms;
+  std::vector<Eigen::Vector3d> mesh_vertices;
+  std::vector<Eigen::Vector3d> mesh_normals;
 
   void rasterise(const internal::RenderPrimitive& p, int index);
-  void resolve(RgbdFrame* frame, std::vector<std::uint8_t>* labels) const;
+  void rasteriseMesh(const MeshHand& hand);
+  void resolve(const RenderScene& scene, RgbdFrame* frame, std::vector<std::uint8_t>* labels) const;
 };
 
 void Renderer::Impl::rasterise(const internal::RenderPrimitive& p, int index) {
@@ -52,7 +62,17 @@ void Renderer::Impl::rasterise(const internal::RenderPrimitive& p, int index) {
   }
 }
 
-void Renderer::Impl::resolve(RgbdFrame* frame, std::vector<std::uint8_t>* labels) const {
+void Renderer::Impl::rasteriseMesh(const MeshHand& hand) {
+  const internal::MeshHandAccess::Impl& mesh = internal::MeshHandAccess::impl(hand);
+  internal::retargetMeshHand(mesh.rig, kinematics, &mesh_transforms);
+  internal::skinMeshHand(mesh.mesh, mesh_transforms, &mesh_vertices, &mesh_normals);
+  internal::rasteriseTriangles(camera, mesh_vertices, mesh_normals, mesh.mesh.triangles,
+                               mesh.mesh.triangle_labels, int(primitives.size()),
+                               {z.data(), shade.data(), owner.data()});
+}
+
+void Renderer::Impl::resolve(const RenderScene& scene, RgbdFrame* frame,
+                             std::vector<std::uint8_t>* labels) const {
   const std::size_t n = z.size();
   std::uint16_t* depth = frame->depthData();
   std::uint8_t* color = frame->colorData();
@@ -66,13 +86,15 @@ void Renderer::Impl::resolve(RgbdFrame* frame, std::vector<std::uint8_t>* labels
       if (label) label[i] = 0;
       continue;
     }
-    const internal::RenderPrimitive& p = primitives[std::size_t(owner[i])];
+    const std::size_t k = std::size_t(owner[i]);
+    const bool mesh = k >= primitives.size();
     depth[i] = static_cast<std::uint16_t>(z[i] + 0.5);  // round half up; z is in range
     const float light = kAmbient + (1.0f - kAmbient) * shade[i];
     for (int c = 0; c < 3; ++c) {
-      color[3 * i + c] = static_cast<std::uint8_t>(std::min(255.0f, p.albedo[c] * light + 0.5f));
+      const float albedo = mesh ? float(scene.skin_bgr[c]) : primitives[k].albedo[c];
+      color[3 * i + c] = static_cast<std::uint8_t>(std::min(255.0f, albedo * light + 0.5f));
     }
-    if (label) label[i] = p.label;
+    if (label) label[i] = mesh ? std::uint8_t(k - primitives.size()) : primitives[k].label;
   }
 }
 
@@ -106,10 +128,11 @@ Status Renderer::render(const RenderScene& scene, RgbdFrame* frame,
   std::fill(m.z.begin(), m.z.end(), std::numeric_limits<double>::infinity());
   std::fill(m.owner.begin(), m.owner.end(), -1);
   for (std::size_t k = 0; k < m.primitives.size(); ++k) m.rasterise(m.primitives[k], int(k));
+  if (scene.hand_mesh != nullptr) m.rasteriseMesh(*scene.hand_mesh);
   frame->resize(m.camera.width, m.camera.height, true);
   frame->depth_scale_mm = 1.0;
   if (labels) labels->resize(m.z.size());
-  m.resolve(frame, labels);
+  m.resolve(scene, frame, labels);
   return Status();
 }
 

@@ -121,9 +121,11 @@ void appendFingers(const HandModel& model, const HandKinematics& kin, const Rend
   }
 }
 
+}  // namespace
+
 // The forearm: from the wrist back along the hand's −y, flattened along the palm normal.
-void appendForearm(const HandKinematics& kin, const RenderScene& scene,
-                   const HandSurfaceShape& shape, std::vector<RenderPrimitive>* out) {
+void appendForearmPrimitive(const HandKinematics& kin, const RenderScene& scene,
+                            std::vector<RenderPrimitive>* out, const HandSurfaceShape& shape) {
   if (!scene.draw_forearm || scene.forearm_length_mm <= 0) return;
   const RigidPose& palm = kin.cam_from_bone[static_cast<int>(HandBone::kPalm)];
   const Eigen::Vector3d y_axis = palm.rotation.col(1);
@@ -140,14 +142,12 @@ void appendForearm(const HandKinematics& kin, const RenderScene& scene,
   push(makeRoundCone(a, ra, b, rb, &linear), PartLabel::kArm, scene.skin_bgr, out);
 }
 
-}  // namespace
-
 void appendHandPrimitives(const HandModel& model, const HandKinematics& kinematics,
                           const RenderScene& scene, std::vector<RenderPrimitive>* out,
                           const HandSurfaceShape& shape) {
   appendPalm(model, kinematics, scene, shape, out);
   appendFingers(model, kinematics, scene, shape, out);
-  appendForearm(kinematics, scene, shape, out);
+  appendForearmPrimitive(kinematics, scene, out, shape);
 }
 
 }  // namespace hotrack::internal

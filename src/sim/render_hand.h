@@ -38,4 +38,9 @@ void appendHandPrimitives(const HandModel& model, const HandKinematics& kinemati
                           const RenderScene& scene, std::vector<RenderPrimitive>* out,
                           const HandSurfaceShape& shape = HandSurfaceShape());
 
+/// Appends the forearm alone (as appendHandPrimitives does): for the mesh hand, which has none.
+void appendForearmPrimitive(const HandKinematics& kinematics, const RenderScene& scene,
+                            std::vector<RenderPrimitive>* out,
+                            const HandSurfaceShape& shape = HandSurfaceShape());
+
 }  // namespace hotrack::internal

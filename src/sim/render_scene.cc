@@ -5,6 +5,7 @@
 #include <sstream>
 #include <string>
 
+#include "hotrack/mesh_hand.h"
 #include "sim/render_hand.h"
 
 namespace hotrack {
@@ -44,6 +45,14 @@ Status RenderScene::validate() const {
         return invalidArgument("scene.hand_pose.angles[" + std::to_string(i) + "] (" +
                                handDofName(kHandNumGlobalDofs + i) + ") is not finite");
     }
+  }
+  if (hand_mesh != nullptr) {
+    if (hand_model == nullptr)
+      return invalidArgument("scene.hand_mesh is set without a scene.hand_model to pose it");
+    if (hand_mesh->side() != hand_model->side())
+      return invalidArgument(std::string("scene.hand_mesh is a ") + handSideName(hand_mesh->side()) +
+                             " hand, scene.hand_model a " + handSideName(hand_model->side()) +
+                             " one");
   }
   if (!std::isfinite(forearm_length_mm) || forearm_length_mm < 0 || forearm_length_mm > 600)
     return invalidArgument(
@@ -105,7 +114,12 @@ Status buildScenePrimitives(const RenderScene& scene, HandKinematics* kinematics
   out->clear();
   if (scene.hand_model != nullptr) {
     HOTRACK_RETURN_IF_ERROR(scene.hand_model->evaluate(scene.hand_pose, kinematics, false));
-    appendHandPrimitives(*scene.hand_model, *kinematics, scene, out);
+    // A mesh hand is rasterised by the renderer; only its forearm is a primitive.
+    if (scene.hand_mesh != nullptr) {
+      appendForearmPrimitive(*kinematics, scene, out);
+    } else {
+      appendHandPrimitives(*scene.hand_model, *kinematics, scene, out);
+    }
   }
   if (scene.object.shape != ObjectShape::kNone) {
     RenderPrimitive p = objectPrimitive(scene.object, scene.cam_from_object);

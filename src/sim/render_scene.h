@@ -12,7 +12,8 @@
 
 namespace hotrack::internal {
 
-/// Replaces `out` with the scene's primitives: the hand (if any) and its forearm, the object
+/// Replaces `out` with the scene's primitives: the hand (if any; with a hand_mesh only its
+/// forearm, the mesh is not a primitive) and its forearm, the object
 /// (label kObject), then the planes (label kBackground). `kinematics` receives the hand's
 /// forward kinematics (untouched without a hand). Errors: the scene's validate(), or a null
 /// output. Reuses out's capacity.
