@@ -35,6 +35,10 @@ class HOTRACK_EXPORT MeshHand {
 
   /// The hand the mesh shows, found from its geometry; a left HandModel needs a left mesh.
   HandSide side() const;
+  /// The same mesh reflected across a plane: the other hand (its side() is the other one).
+  /// For the other side of a mesh shipped for one side only; a shipped pair (left.glb,
+  /// right.glb) may differ slightly from each other's reflection.
+  MeshHand mirrored() const;
   int vertexCount() const;
   int triangleCount() const;
 

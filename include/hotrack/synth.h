@@ -47,6 +47,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,7 @@
 #include "hotrack/export.h"
 #include "hotrack/groundtruth.h"
 #include "hotrack/hand_model.h"
+#include "hotrack/mesh_hand.h"
 #include "hotrack/pose.h"
 #include "hotrack/render.h"
 #include "hotrack/scene.h"
@@ -123,6 +125,11 @@ struct HOTRACK_EXPORT BenchmarkOptions {
   CameraIntrinsics camera = defaultSynthCamera();
   bool write_color = true;
   bool write_labels = true;
+  /// Set: the hand is drawn as this skinned mesh (hotrack/mesh_hand.h) instead of the capsule
+  /// hand, posed by the same script, so the ground truth is the same; mirrored
+  /// (MeshHand::mirrored) for a script whose hand is of the other side. Contacts were scripted
+  /// on the capsule hand: the mesh's fingertips may sink into the object or stop short of it.
+  std::optional<MeshHand> hand_mesh;
   /// Optional, see SynthProgressCallback.
   SynthProgressCallback progress;
 
@@ -231,6 +238,10 @@ struct HOTRACK_EXPORT TrainingSetOptions {
   bool noise = true;
   SensorNoiseOptions noise_options;
   CameraIntrinsics camera = defaultSynthCamera();
+  /// Set: every hand is drawn as this skinned mesh (hotrack/mesh_hand.h) instead of the
+  /// capsule hand, stretched to each image's perturbed hand model; mirrored
+  /// (MeshHand::mirrored) when it shows the other side than hand_side.
+  std::optional<MeshHand> hand_mesh;
   SynthProgressCallback progress;
 
   Status validate() const;

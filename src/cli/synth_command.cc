@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "cli/commands.h"
@@ -23,6 +24,7 @@ struct SynthOptions {
   int frames = 0;
   std::string noise = "on";
   int count = 0;
+  std::string hand_mesh;  // a .glb, empty for the capsule hand
 };
 
 int fail(const hotrack::Status& status) {
@@ -30,8 +32,19 @@ int fail(const hotrack::Status& status) {
   return 1;
 }
 
+// Loads --hand-mesh into `out` when one was given.
+hotrack::Status loadHandMesh(const SynthOptions& o, std::optional<hotrack::MeshHand>* out) {
+  if (o.hand_mesh.empty()) return hotrack::Status();
+  auto mesh = hotrack::MeshHand::load(o.hand_mesh);
+  if (!mesh) return mesh.status();
+  *out = *mesh;
+  return hotrack::Status();
+}
+
 int runBenchmark(const SynthOptions& o) {
   hotrack::BenchmarkOptions options;
+  hotrack::Status loaded = loadHandMesh(o, &options.hand_mesh);
+  if (!loaded.ok()) return fail(loaded);
   options.frames = o.frames;
   options.seed = o.seed;
   options.noise = o.noise == "on";
@@ -73,6 +86,8 @@ int runBenchmark(const SynthOptions& o) {
 
 int runTraining(const SynthOptions& o) {
   hotrack::TrainingSetOptions options;
+  hotrack::Status loaded = loadHandMesh(o, &options.hand_mesh);
+  if (!loaded.ok()) return fail(loaded);
   options.count = o.count;
   options.seed = o.seed;
   hotrack::Status valid = options.validate();
@@ -112,6 +127,10 @@ Command addSynthCommand(CLI::App& app) {
       ->check(CLI::Range(0, 100000));
   benchmark->add_option("--noise", options->noise, "Sensor noise: on (default) or off")
       ->check(CLI::IsMember({"on", "off"}));
+  const char* mesh_help =
+      "Draw the hand as this skinned glTF mesh (.glb with a WebXR hand skin, e.g. "
+      "models/meshes/webxr-generic-hand/right.glb) instead of the capsule hand";
+  benchmark->add_option("--hand-mesh", options->hand_mesh, mesh_help);
 
   CLI::App* training = sub->add_subcommand(
       "training", "Write a training set (depth, colour, labels in the sequence format) to DIR");
@@ -120,6 +139,7 @@ Command addSynthCommand(CLI::App& app) {
       ->required()
       ->check(CLI::Range(1, 10000000));
   training->add_option("--seed", options->seed, "Seed of everything (default 1)");
+  training->add_option("--hand-mesh", options->hand_mesh, mesh_help);
 
   return [options, benchmark, training] {
     if (benchmark->parsed()) return runBenchmark(*options);

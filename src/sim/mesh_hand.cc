@@ -7,6 +7,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <utility>
 
 #include "hotrack/scene.h"
 #include "sim/tinygltf_config.h"
@@ -251,6 +252,17 @@ void labelTriangles(MeshHandData* mesh) {
 
 const char* meshJointName(int joint) {
   return joint >= 0 && joint < kMeshHandNumJoints ? kJointNames[std::size_t(joint)] : "unknown";
+}
+
+void mirrorMeshHand(MeshHandData* mesh) {
+  const Eigen::Matrix3d m = Eigen::Vector3d(-1, 1, 1).asDiagonal();
+  for (Eigen::Vector3d& p : mesh->positions) p.x() = -p.x();
+  for (Eigen::Vector3d& n : mesh->normals) n.x() = -n.x();
+  for (std::array<int, 3>& t : mesh->triangles) std::swap(t[1], t[2]);
+  for (RigidPose& pose : mesh->bind_from_joint) {
+    pose.rotation = m * pose.rotation * m;
+    pose.translation.x() = -pose.translation.x();
+  }
 }
 
 Expected<MeshHandData> loadMeshHand(const std::string& path) {

@@ -51,4 +51,8 @@ struct MeshHandData {
 /// their buffers, vertex indices or joint indices out of range.
 Expected<MeshHandData> loadMeshHand(const std::string& path);
 
+/// Reflects the mesh across its x = 0 plane (positions, normals, bind frames as M·R·M with
+/// M = diag(−1, 1, 1), so they stay rotations; triangle winding reversed): the other hand.
+void mirrorMeshHand(MeshHandData* mesh);
+
 }  // namespace hotrack::internal

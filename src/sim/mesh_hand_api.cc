@@ -17,6 +17,15 @@ Expected<MeshHand> MeshHand::load(const std::string& path) {
   return MeshHand(std::move(impl));
 }
 
+MeshHand MeshHand::mirrored() const {
+  auto impl = std::make_shared<Impl>(*impl_);
+  internal::mirrorMeshHand(&impl->mesh);
+  // Reflection keeps every length and angle the rig checks: it cannot fail where the original
+  // did not.
+  impl->rig = internal::buildMeshHandRig(impl->mesh).value();
+  return MeshHand(std::move(impl));
+}
+
 HandSide MeshHand::side() const { return impl_->rig.side; }
 int MeshHand::vertexCount() const { return int(impl_->mesh.positions.size()); }
 int MeshHand::triangleCount() const { return int(impl_->mesh.triangles.size()); }

@@ -1,6 +1,7 @@
 // Writing the scripted benchmark sequences: render each frame, decide the ground truth's
 // visibility from the noise-free depth, add the sensor noise, write through SequenceWriter.
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -89,6 +90,8 @@ Status writeBenchmarkSequence(BenchmarkSequence kind, const std::string& dir,
   if (!writer) return writer.status();
   auto renderer = Renderer::create(options.camera);
   if (!renderer) return renderer.status();
+  std::optional<MeshHand> hand_mesh = options.hand_mesh;
+  if (hand_mesh && hand_mesh->side() != info.hand_side) hand_mesh = hand_mesh->mirrored();
   SensorNoiseOptions noise = options.noise_options;
   noise.enabled = options.noise && noise.enabled;
   if (noise.focal_length_px <= 0) noise.focal_length_px = options.camera.fx;
@@ -103,6 +106,7 @@ Status writeBenchmarkSequence(BenchmarkSequence kind, const std::string& dir,
     const double t = i / options.fps;
     auto scene = script->sceneAt(t);
     if (!scene) return scene.status().withContext(name + " frame " + std::to_string(i));
+    if (hand_mesh) scene->hand_mesh = &*hand_mesh;
     HOTRACK_RETURN_IF_ERROR(renderer->render(*scene, &frame, &labels)
                                 .withContext(name + " frame " + std::to_string(i)));
     clean_depth.assign(frame.depthData(), frame.depthData() + pixels);

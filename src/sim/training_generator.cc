@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <opencv2/core.hpp>
 #include <sstream>
 #include <string>
@@ -199,6 +200,7 @@ struct TrainingImageGenerator::Impl {
   std::vector<std::uint16_t> clean_depth;
   HandKinematics kinematics;
   std::vector<internal::RenderPrimitive> primitives;
+  std::optional<MeshHand> hand_mesh;  // options.hand_mesh, mirrored to hand_side if need be
 
   Impl(const TrainingSetOptions& o, Renderer r) : options(o), renderer(std::move(r)) {}
 };
@@ -218,6 +220,9 @@ Expected<TrainingImageGenerator> TrainingImageGenerator::create(const TrainingSe
   impl->noise = options.noise_options;
   impl->noise.enabled = options.noise && impl->noise.enabled;
   if (impl->noise.focal_length_px <= 0) impl->noise.focal_length_px = options.camera.fx;
+  impl->hand_mesh = options.hand_mesh;
+  if (impl->hand_mesh && impl->hand_mesh->side() != options.hand_side)
+    impl->hand_mesh = impl->hand_mesh->mirrored();
   if (options.scripted_fraction > 0) {
     for (BenchmarkSequence kind : allBenchmarkSequences()) {
       auto script = BenchmarkScript::create(kind);
@@ -249,6 +254,7 @@ Status TrainingImageGenerator::generate(std::int64_t index, TrainingImage* out) 
 
   RenderScene scene;
   scene.hand_model = &model;
+  if (m.hand_mesh) scene.hand_mesh = &*m.hand_mesh;
   scene.draw_forearm = true;
   scene.forearm_length_mm = 450;
   scene.forearm_width_mm = 58.0 * scale;

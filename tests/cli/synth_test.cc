@@ -64,3 +64,24 @@ TEST(SynthCommand, BadCommandLinesFailWithAMessage) {
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find("hotrack synth:"), std::string::npos) << run.err;
 }
+
+TEST(SynthCommand, HandMeshDrawsTheMeshOrNamesTheBadFile) {
+  TempDir scratch("cli-synth"), dir("cli-synth-mesh");
+  const std::string mesh =
+      std::string(HOTRACK_TEST_SOURCE_DIR) + "/models/meshes/webxr-generic-hand/right.glb";
+  // Grasp2's hand is a left one: the right mesh is mirrored for it.
+  CliRun run = runCli("synth benchmark --out '" + dir.file("bench") +
+                          "' --frames 1 --noise off --hand-mesh '" + mesh + "'",
+                      scratch);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(fs::exists(dir.file("bench/Grasp2/labels/000000.png")));
+  run = runCli("synth training --out '" + dir.file("train") + "' --count 2 --hand-mesh '" + mesh +
+                   "'",
+               scratch);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(fs::exists(dir.file("train/labels/000001.png")));
+  run = runCli("synth training --out '" + dir.file("bad") + "' --count 1 --hand-mesh /no/hand.glb",
+               scratch);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("/no/hand.glb"), std::string::npos) << run.err;
+}

@@ -115,6 +115,33 @@ TEST(MeshHandRig, SidesAndPalmSide) {
   }
 }
 
+TEST(MeshHandRig, MirroredRightIsLeft) {
+  const Mesh right = loadMesh(HandSide::kRight);
+  const Mesh left = loadMesh(HandSide::kLeft);
+  Mesh mirrored = right;
+  internal::mirrorMeshHand(&mirrored.data);
+  Expected<MeshHandRig> rig = internal::buildMeshHandRig(mirrored.data);
+  ASSERT_TRUE(rig.ok()) << rig.status().toString();
+  EXPECT_EQ(rig->side, HandSide::kLeft);
+  // The joints in the wrist's canonical frame: the shipped left hand is the right one's mirror.
+  auto local = [](const MeshHandRig& r, int j) -> Eigen::Vector3d {
+    return r.canonical[internal::kMeshWrist].transpose() * (r.origin[j] - r.origin[0]);
+  };
+  double worst = 0;
+  int close = 0;
+  for (int j = 0; j < internal::kMeshHandNumJoints; ++j) {
+    const double d = (local(*rig, j) - local(left.rig, j)).norm();
+    worst = std::max(worst, d);
+    close += d < 0.5;
+  }
+  // Measured: 23 joints within 0.1 mm; the shipped left hand's index metacarpal and proximal
+  // joints sit 7.4 and 3.5 mm from the mirror's (the pair is not an exact reflection).
+  std::printf("[ measured ] mirrored right.glb against left.glb: %d joints within 0.5 mm, "
+              "worst %.2f mm\n", close, worst);
+  EXPECT_GE(close, 23);
+  EXPECT_LT(worst, 10.0);
+}
+
 TEST(MeshHandPose, JointsOnOurJointsAtRandomPoses) {
   std::mt19937 rng(7);
   for (HandSide side : {HandSide::kRight, HandSide::kLeft}) {
