@@ -64,6 +64,34 @@ Status fileError(const std::string& path, const std::string& what) {
   return parseError(path + ": " + what);
 }
 
+// One component at p (unaligned) as a double; false for a type the mesh never needs.
+bool componentValue(const unsigned char* p, int type, bool normalized, double* value) {
+  switch (type) {
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+      float f;
+      std::memcpy(&f, p, sizeof f);
+      *value = f;
+      return true;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      *value = *p / (normalized ? 255.0 : 1.0);
+      return true;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+      std::uint16_t s;
+      std::memcpy(&s, p, sizeof s);
+      *value = s / (normalized ? 65535.0 : 1.0);
+      return true;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+      std::uint32_t u;
+      std::memcpy(&u, p, sizeof u);
+      *value = u;
+      return true;
+    }
+    default: return false;
+  }
+}
+
 // Accessor `index` as `components` doubles per element, converted from its component type
 // (normalised integers to [0, 1], as glTF defines them). Checks every index and byte range.
 Status readAccessor(const tinygltf::Model& model, int index, int components,
@@ -73,8 +101,8 @@ Status readAccessor(const tinygltf::Model& model, int index, int components,
   const tinygltf::Accessor& a = model.accessors[std::size_t(index)];
   if (a.sparse.isSparse) return fileError(path, what + ": sparse accessors are not supported");
   if (tinygltf::GetNumComponentsInType(std::uint32_t(a.type)) != components)
-    return fileError(path, what + ": " + std::to_string(components) +
-                               " components expected per element");
+    return fileError(path,
+                     what + ": " + std::to_string(components) + " components expected per element");
   const int size = tinygltf::GetComponentSizeInBytes(std::uint32_t(a.componentType));
   if (a.bufferView < 0 || a.bufferView >= int(model.bufferViews.size()) || size <= 0)
     return fileError(path, what + ": no buffer view or an unknown component type");
@@ -85,7 +113,8 @@ Status readAccessor(const tinygltf::Model& model, int index, int components,
   const int stride = a.ByteStride(view);
   const std::size_t element = std::size_t(size) * std::size_t(components);
   const std::size_t begin = view.byteOffset + a.byteOffset;
-  if (stride <= 0 || a.count == 0 ||
+  // count is bounded by the buffer first, so the products below cannot overflow.
+  if (stride <= 0 || a.count == 0 || a.count > data.size() ||
       begin + std::size_t(stride) * (a.count - 1) + element > view.byteOffset + view.byteLength ||
       view.byteOffset + view.byteLength > data.size())
     return fileError(path, what + ": accessor runs past its buffer");
@@ -94,18 +123,8 @@ Status readAccessor(const tinygltf::Model& model, int index, int components,
     const unsigned char* p = data.data() + begin + i * std::size_t(stride);
     for (int c = 0; c < components; ++c, p += size) {
       double v = 0;
-      switch (a.componentType) {
-        case TINYGLTF_COMPONENT_TYPE_FLOAT: { float f; std::memcpy(&f, p, 4); v = f; break; }
-        case TINYGLTF_COMPONENT_TYPE_DOUBLE: { double d; std::memcpy(&d, p, 8); v = d; break; }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: v = *p / (a.normalized ? 255.0 : 1.0); break;
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-          std::uint16_t s; std::memcpy(&s, p, 2); v = s / (a.normalized ? 65535.0 : 1.0); break;
-        }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
-          std::uint32_t u; std::memcpy(&u, p, 4); v = u; break;
-        }
-        default: return fileError(path, what + ": unsupported component type");
-      }
+      if (!componentValue(p, a.componentType, a.normalized, &v))
+        return fileError(path, what + ": unsupported component type");
       (*out)[i * std::size_t(components) + std::size_t(c)] = v;
     }
   }
@@ -174,8 +193,8 @@ Status readSkin(const tinygltf::Model& model, const tinygltf::Skin& skin, const 
   }
   for (int j = 0; j < kMeshHandNumJoints; ++j) {
     if (!seen[std::size_t(j)])
-      return fileError(path, std::string("the skin has no joint \"") + kJointNames[std::size_t(j)] +
-                                 "\"");
+      return fileError(
+          path, std::string("the skin has no joint \"") + kJointNames[std::size_t(j)] + "\"");
   }
   return Status();
 }
@@ -189,8 +208,8 @@ Status readVertices(const tinygltf::Model& model, const tinygltf::Primitive& pri
     const auto it = primitive.attributes.find(names[k]);
     if (it == primitive.attributes.end())
       return fileError(path, std::string("the mesh has no ") + names[k]);
-    HOTRACK_RETURN_IF_ERROR(readAccessor(model, it->second, components[k], names[k], path,
-                                         &values[std::size_t(k)]));
+    HOTRACK_RETURN_IF_ERROR(
+        readAccessor(model, it->second, components[k], names[k], path, &values[std::size_t(k)]));
   }
   const std::size_t n = values[0].size() / 3;
   for (int k = 1; k < 4; ++k) {

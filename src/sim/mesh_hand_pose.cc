@@ -64,7 +64,8 @@ Expected<MeshHandRig> buildMeshHandRig(const MeshHandData& mesh) {
       const int j = mesh.joints[v][c];
       if (mesh.weights[v][c] < 0.5 || !(isTip(j) || isTip(j + 1))) continue;
       const int distal = isTip(j) ? j - 1 : j;
-      const double along = (mesh.positions[v] - rig.origin[distal]).dot(rig.canonical[distal].col(1));
+      const double along =
+          (mesh.positions[v] - rig.origin[distal]).dot(rig.canonical[distal].col(1));
       rig.length[distal] = std::max(rig.length[distal], along);
     }
   }
@@ -82,8 +83,7 @@ Expected<MeshHandRig> buildMeshHandRig(const MeshHandData& mesh) {
   return rig;
 }
 
-void retargetMeshHand(const MeshHandRig& rig, const HandKinematics& kin,
-                      MeshSkinTransforms* out) {
+void retargetMeshHand(const MeshHandRig& rig, const HandKinematics& kin, MeshSkinTransforms* out) {
   const auto& kp = kin.keypoints;
   const double ours_breadth =
       (kp[keypoint(HandKeypoint::kIndexMcp)] - kp[keypoint(HandKeypoint::kLittleMcp)]).norm();

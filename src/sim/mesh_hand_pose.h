@@ -43,7 +43,7 @@ struct MeshHandRig {
   /// To the next joint, mm; a distal phalanx (and its tip): to the fingertip's skin, the farthest
   /// vertex along it, since our tip keypoint is on the surface.
   std::array<double, kMeshHandNumJoints> length{};
-  double breadth_mm = 0;  ///< index to pinky proximal joint (our MCPs), mm
+  double breadth_mm = 0;             ///< index to pinky proximal joint (our MCPs), mm
   HandSide side = HandSide::kRight;  ///< from the thumb's side of the palm
 };
 

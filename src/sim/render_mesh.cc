@@ -12,7 +12,8 @@ namespace {
 constexpr double kNearZ = 1.0;  // mm
 }  // namespace
 
-void rasteriseTriangles(const CameraIntrinsics& camera, const std::vector<Eigen::Vector3d>& vertices,
+void rasteriseTriangles(const CameraIntrinsics& camera,
+                        const std::vector<Eigen::Vector3d>& vertices,
                         const std::vector<Eigen::Vector3d>& normals,
                         const std::vector<std::array<int, 3>>& triangles,
                         const std::vector<std::uint8_t>& labels, int owner_base,
@@ -24,9 +25,12 @@ void rasteriseTriangles(const CameraIntrinsics& camera, const std::vector<Eigen:
     const Eigen::Vector3d& p2 = vertices[std::size_t(tri[2])];
     if (p0.z() < kNearZ || p1.z() < kNearZ || p2.z() < kNearZ) continue;
     // Pixel coordinates: pixel u's centre is at u (the renderer's rays are (u − cx) / fx).
-    const double u0 = camera.fx * p0.x() / p0.z() + camera.cx, v0 = camera.fy * p0.y() / p0.z() + camera.cy;
-    const double u1 = camera.fx * p1.x() / p1.z() + camera.cx, v1 = camera.fy * p1.y() / p1.z() + camera.cy;
-    const double u2 = camera.fx * p2.x() / p2.z() + camera.cx, v2 = camera.fy * p2.y() / p2.z() + camera.cy;
+    const double u0 = camera.fx * p0.x() / p0.z() + camera.cx,
+                 v0 = camera.fy * p0.y() / p0.z() + camera.cy;
+    const double u1 = camera.fx * p1.x() / p1.z() + camera.cx,
+                 v1 = camera.fy * p1.y() / p1.z() + camera.cy;
+    const double u2 = camera.fx * p2.x() / p2.z() + camera.cx,
+                 v2 = camera.fy * p2.y() / p2.z() + camera.cy;
     const double area = (u1 - u0) * (v2 - v0) - (u2 - u0) * (v1 - v0);
     if (std::abs(area) < 1e-12) continue;  // seen edge-on: no pixel centre inside
     const int ua = std::max(0, int(std::ceil(std::min({u0, u1, u2}))));

@@ -24,7 +24,8 @@ struct DepthTarget {
 /// inside each one's projection, depth and normals interpolated perspective-correctly; a pixel
 /// drawn by triangle t gets owner = owner_base + labels[t]. Triangles reaching within 1 mm of
 /// the camera plane are skipped. No allocation.
-void rasteriseTriangles(const CameraIntrinsics& camera, const std::vector<Eigen::Vector3d>& vertices,
+void rasteriseTriangles(const CameraIntrinsics& camera,
+                        const std::vector<Eigen::Vector3d>& vertices,
                         const std::vector<Eigen::Vector3d>& normals,
                         const std::vector<std::array<int, 3>>& triangles,
                         const std::vector<std::uint8_t>& labels, int owner_base,

@@ -50,9 +50,9 @@ Status RenderScene::validate() const {
     if (hand_model == nullptr)
       return invalidArgument("scene.hand_mesh is set without a scene.hand_model to pose it");
     if (hand_mesh->side() != hand_model->side())
-      return invalidArgument(std::string("scene.hand_mesh is a ") + handSideName(hand_mesh->side()) +
-                             " hand, scene.hand_model a " + handSideName(hand_model->side()) +
-                             " one");
+      return invalidArgument(std::string("scene.hand_mesh is a ") +
+                             handSideName(hand_mesh->side()) + " hand, scene.hand_model a " +
+                             handSideName(hand_model->side()) + " one");
   }
   if (!std::isfinite(forearm_length_mm) || forearm_length_mm < 0 || forearm_length_mm > 600)
     return invalidArgument(

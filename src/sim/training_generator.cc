@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <optional>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <sstream>
 #include <string>
 

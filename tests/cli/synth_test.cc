@@ -75,9 +75,9 @@ TEST(SynthCommand, HandMeshDrawsTheMeshOrNamesTheBadFile) {
                       scratch);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_TRUE(fs::exists(dir.file("bench/Grasp2/labels/000000.png")));
-  run = runCli("synth training --out '" + dir.file("train") + "' --count 2 --hand-mesh '" + mesh +
-                   "'",
-               scratch);
+  run = runCli(
+      "synth training --out '" + dir.file("train") + "' --count 2 --hand-mesh '" + mesh + "'",
+      scratch);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_TRUE(fs::exists(dir.file("train/labels/000001.png")));
   run = runCli("synth training --out '" + dir.file("bad") + "' --count 1 --hand-mesh /no/hand.glb",

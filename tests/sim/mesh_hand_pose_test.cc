@@ -136,8 +136,10 @@ TEST(MeshHandRig, MirroredRightIsLeft) {
   }
   // Measured: 23 joints within 0.1 mm; the shipped left hand's index metacarpal and proximal
   // joints sit 7.4 and 3.5 mm from the mirror's (the pair is not an exact reflection).
-  std::printf("[ measured ] mirrored right.glb against left.glb: %d joints within 0.5 mm, "
-              "worst %.2f mm\n", close, worst);
+  std::printf(
+      "[ measured ] mirrored right.glb against left.glb: %d joints within 0.5 mm, "
+      "worst %.2f mm\n",
+      close, worst);
   EXPECT_GE(close, 23);
   EXPECT_LT(worst, 10.0);
 }
@@ -164,21 +166,24 @@ TEST(MeshHandPose, JointsOnOurJointsAtRandomPoses) {
           worst_joint = std::max(
               worst_joint, (apply(t[j], mesh.rig.origin[j]) - kin.keypoints[1 + 4 * f + k]).norm());
           if (k < 2)
-            worst_end = std::max(worst_end, (apply(t[j], mesh.rig.origin[j + 1]) -
-                                             kin.keypoints[2 + 4 * f + k]).norm());
+            worst_end = std::max(
+                worst_end,
+                (apply(t[j], mesh.rig.origin[j + 1]) - kin.keypoints[2 + 4 * f + k]).norm());
         }
         // The end of the mesh's distal phalanx (its fingertip's skin) on our fingertip.
         const int distal = first_bone + 2;
-        const Eigen::Vector3d end = mesh.rig.origin[distal] +
-                                    mesh.rig.length[distal] * mesh.rig.canonical[distal].col(1);
+        const Eigen::Vector3d end =
+            mesh.rig.origin[distal] + mesh.rig.length[distal] * mesh.rig.canonical[distal].col(1);
         worst_tip = std::max(worst_tip, (apply(t[distal], end) - kin.keypoints[4 + 4 * f]).norm());
       }
-      worst_joint = std::max(worst_joint, (apply(t[0], mesh.rig.origin[0]) - kin.keypoints[0]).norm());
+      worst_joint =
+          std::max(worst_joint, (apply(t[0], mesh.rig.origin[0]) - kin.keypoints[0]).norm());
       // The metacarpals end on our MCPs.
       for (int f = 1; f < kHandNumFingers; ++f) {
         const int first = internal::firstMeshJoint(f);
-        worst_end = std::max(worst_end, (apply(t[first], mesh.rig.origin[first + 1]) -
-                                         kin.keypoints[1 + 4 * f]).norm());
+        worst_end = std::max(
+            worst_end,
+            (apply(t[first], mesh.rig.origin[first + 1]) - kin.keypoints[1 + 4 * f]).norm());
       }
     }
     std::printf("[ measured ] %s: joints %.2g mm, bone ends %.2g mm, tips %.2g mm from ours\n",
@@ -229,15 +234,59 @@ TEST(MeshHandPose, SurfaceAroundOurBonesAndTips) {
         }
       }
     }
-    std::printf("[ measured ] %s: fingertip keypoint to mesh <= %.2f mm; phalanx vertices at "
-                "%.2f to %.2f of our half width from the bone\n",
-                handSideName(side), worst_tip, worst_ratio_low, worst_ratio_high);
+    std::printf(
+        "[ measured ] %s: fingertip keypoint to mesh <= %.2f mm; phalanx vertices at "
+        "%.2f to %.2f of our half width from the bone\n",
+        handSideName(side), worst_tip, worst_ratio_low, worst_ratio_high);
     EXPECT_LT(worst_tip, 2.0);  // measured 0.78 mm
     // Measured 0.78 to 1.66: the highest is the thumb's metacarpal, which carries the thenar
     // eminence, and the distal phalanges (ours taper to the tip).
     EXPECT_GT(worst_ratio_low, 0.6);
     EXPECT_LT(worst_ratio_high, 1.8);
   }
+}
+
+// Hand shape follows the model: a hand model 20 % larger, or with a longer middle finger,
+// gives a mesh hand larger by as much, or with a longer middle finger.
+TEST(MeshHandPose, ShapeFollowsTheModel) {
+  const Mesh mesh = loadMesh(HandSide::kRight);
+  HandPose rest;
+  rest.translation = Eigen::Vector3d(0, 0, 500);
+  auto extent = [&](const HandModel& model, int label) {
+    HandKinematics kin;
+    EXPECT_TRUE(model.evaluate(rest, &kin, false).ok());
+    MeshSkinTransforms t;
+    internal::retargetMeshHand(mesh.rig, kin, &t);
+    std::vector<Eigen::Vector3d> positions, normals;
+    internal::skinMeshHand(mesh.data, t, &positions, &normals);
+    // Along the hand's +y (camera y at this pose), over the vertices of the label's triangles.
+    double low = 1e9, high = -1e9;
+    for (std::size_t k = 0; k < mesh.data.triangles.size(); ++k) {
+      if (label >= 0 && mesh.data.triangle_labels[k] != label) continue;
+      for (int v : mesh.data.triangles[k]) {
+        low = std::min(low, positions[std::size_t(v)].y());
+        high = std::max(high, positions[std::size_t(v)].y());
+      }
+    }
+    return high - low;
+  };
+  const HandModel normal = *HandModel::defaultModel(HandSide::kRight, 1.0);
+  const HandModel large = *HandModel::defaultModel(HandSide::kRight, 1.2);
+  const double ratio = extent(large, -1) / extent(normal, -1);
+  HandModelSpec spec = HandModelSpec::defaults(HandSide::kRight);
+  for (HandBoneSpec& bone : spec.bones) {
+    if (bone.name.rfind("middle_", 0) == 0) bone.length_mm *= 1.25;
+  }
+  const HandModel long_middle = *HandModel::create(spec);
+  const int middle = static_cast<int>(PartLabel::kMiddle);
+  const double middle_ratio = extent(long_middle, middle) / extent(normal, middle);
+  std::printf(
+      "[ measured ] scale 1.2: mesh 1.2 × %.4f as long; middle bones × 1.25: middle "
+      "finger × %.3f\n",
+      ratio / 1.2, middle_ratio);
+  EXPECT_NEAR(ratio, 1.2, 0.01);
+  EXPECT_GT(middle_ratio, 1.15);
+  EXPECT_LT(middle_ratio, 1.3);
 }
 
 TEST(MeshHandPose, FlexionBendsTowardThePalm) {
@@ -252,7 +301,7 @@ TEST(MeshHandPose, FlexionBendsTowardThePalm) {
     std::vector<Eigen::Vector3d> straight, bent, normals;
     for (int f = 0; f < kHandNumFingers; ++f) {
       HandPose flexed = rest;
-      const int first_angle = f == 0 ? 0 : 4 * f;  // thumb: CMC flex, abd, MCP, IP
+      const int first_angle = f == 0 ? 0 : 4 * f;   // thumb: CMC flex, abd, MCP, IP
       flexed.angles[first_angle + 2] = 0.8;         // MCP (thumb) / PIP
       flexed.angles[first_angle + 3] = 0.6;         // IP (thumb) / DIP
       if (f > 0) flexed.angles[first_angle] = 0.8;  // MCP
@@ -278,9 +327,10 @@ TEST(MeshHandPose, FlexionBendsTowardThePalm) {
       ASSERT_GT(count, 5);
       moved /= count;
       const double cosine = moved.normalized().dot(ours.normalized());
-      std::printf("[ measured ] %s finger %d: tip vertices moved %.1f mm, %.1f mm to the palm "
-                  "side; cos to our tip's motion %.3f\n",
-                  handSideName(side), f, moved.norm(), moved.dot(palm_side), cosine);
+      std::printf(
+          "[ measured ] %s finger %d: tip vertices moved %.1f mm, %.1f mm to the palm "
+          "side; cos to our tip's motion %.3f\n",
+          handSideName(side), f, moved.norm(), moved.dot(palm_side), cosine);
       EXPECT_GT(moved.dot(palm_side), 10.0) << "finger " << f;
       EXPECT_GT(cosine, 0.95) << "finger " << f;
     }

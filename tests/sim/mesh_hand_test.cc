@@ -59,7 +59,8 @@ TEST(MeshHand, LoadsBothWebXrHands) {
     for (const auto& w : mesh->weights) ASSERT_NEAR(w[0] + w[1] + w[2] + w[3], 1.0, 1e-5);
     // Metres became millimetres: the hand is 15–25 cm long (wrist to middle tip).
     const double length = (mesh->bind_from_joint[14].translation -
-                           mesh->bind_from_joint[internal::kMeshWrist].translation).norm();
+                           mesh->bind_from_joint[internal::kMeshWrist].translation)
+                              .norm();
     EXPECT_GT(length, 150);
     EXPECT_LT(length, 250);
     EXPECT_EQ(mesh->parents[internal::kMeshWrist], -1);

@@ -96,7 +96,8 @@ cv::Mat labelImage(const Image& image, int width, int height) {
                                        {0, 0, 255},   {0, 200, 255}, {0, 255, 0},
                                        {255, 200, 0}, {255, 0, 200}, {255, 0, 0}};
   cv::Mat out(height, width, CV_8UC3);
-  for (int i = 0; i < width * height; ++i) out.at<cv::Vec3b>(i / width, i % width) = kColours[image.labels[i] % 9];
+  for (int i = 0; i < width * height; ++i)
+    out.at<cv::Vec3b>(i / width, i % width) = kColours[image.labels[i] % 9];
   return out;
 }
 
@@ -152,17 +153,20 @@ TEST(MeshRender, SilhouetteLabelsAndDepthAgainstTheCapsuleHand) {
         EXPECT_GE(labels.size(), 3u);  // some parts may hide behind others
         if (trial <= 3) {
           cv::Mat pair;
-          cv::hconcat(std::vector<cv::Mat>{colourImage(capsule, camera), colourImage(meshed, camera),
-                                           labelImage(meshed, camera.width, camera.height)},
-                      pair);
+          cv::hconcat(
+              std::vector<cv::Mat>{colourImage(capsule, camera), colourImage(meshed, camera),
+                                   labelImage(meshed, camera.width, camera.height)},
+              pair);
           posed.push_back(pair);
         }
       }
     }
     std::printf("[ measured ] %s: mesh/capsule silhouette IoU min %.3f, mean %.3f over %d poses\n",
                 handSideName(side), worst_iou, sum_iou / num_poses, num_poses);
-    EXPECT_GT(worst_iou, 0.6);
-    EXPECT_GT(sum_iou / num_poses, 0.7);
+    // Measured: min 0.830 / 0.844, mean 0.881 / 0.884 (right / left). The two surfaces differ
+    // by design (a real hand's webs, thenar and knuckles against capsules and a slab).
+    EXPECT_GT(worst_iou, 0.75);
+    EXPECT_GT(sum_iou / num_poses, 0.8);
   }
   cv::Mat picture;
   cv::vconcat(rows, picture);
@@ -171,9 +175,10 @@ TEST(MeshRender, SilhouetteLabelsAndDepthAgainstTheCapsuleHand) {
   cv::vconcat(posed, picture);
   const std::string posed_path = "/tmp/hotrack_mesh_hand_poses.png";
   EXPECT_TRUE(cv::imwrite(posed_path, picture));
-  std::printf("[ picture  ] %s (open hands), %s (random poses): capsule hand, mesh hand, mesh "
-              "labels; right then left\n",
-              path.c_str(), posed_path.c_str());
+  std::printf(
+      "[ picture  ] %s (open hands), %s (random poses): capsule hand, mesh hand, mesh "
+      "labels; right then left\n",
+      path.c_str(), posed_path.c_str());
 }
 
 TEST(MeshRender, ForearmStaysAPrimitiveAndNearerSurfacesWin) {
