@@ -94,6 +94,9 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/models/forest)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/forest/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hotrack/forest
     FILES_MATCHING PATTERN "*.htf" PATTERN "*.md")
 endif()
+# The hand meshes (models/meshes/*/README.md), for rendering with hotrack::MeshHand.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/meshes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hotrack/meshes
+  FILES_MATCHING PATTERN "*.glb" PATTERN "*.md")
 install(EXPORT hotrackTargets
   NAMESPACE hotrack::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hotrack)
