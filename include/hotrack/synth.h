@@ -240,7 +240,8 @@ struct HOTRACK_EXPORT TrainingSetOptions {
   CameraIntrinsics camera = defaultSynthCamera();
   /// Set: every hand is drawn as this skinned mesh (hotrack/mesh_hand.h) instead of the
   /// capsule hand, stretched to each image's perturbed hand model; mirrored
-  /// (MeshHand::mirrored) when it shows the other side than hand_side.
+  /// (MeshHand::mirrored) when it shows the other side than hand_side. Objects are still kept
+  /// clear of the capsule hand: one may touch or graze the mesh by a few mm.
   std::optional<MeshHand> hand_mesh;
   SynthProgressCallback progress;
 

@@ -14,7 +14,10 @@
 // proximal (MCP), distal (IP); finger proximal, intermediate, distal → proximal (MCP), middle
 // (PIP), distal (DIP); tips → their distal bone. Our model has no finger metacarpals: each
 // finger's mesh metacarpal is a bone from where the palm carries its base to our MCP joint,
-// rolled with the palm.
+// rolled with the palm. Where the two palms differ, the skin between the wrist and the thumb
+// metacarpal (the thenar eminence) and between the wrist and the knuckles stretches: the
+// default hand's CMC lies 17.6 mm from where the mesh's palm puts its thumb base, its MCPs 0 to
+// 12.7 mm from the mesh's knuckles (tests/sim/mesh_hand_pose_test.cc).
 #pragma once
 
 #include <Eigen/Core>

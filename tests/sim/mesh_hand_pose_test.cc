@@ -186,6 +186,24 @@ TEST(MeshHandPose, JointsOnOurJointsAtRandomPoses) {
             (apply(t[first], mesh.rig.origin[first + 1]) - kin.keypoints[1 + 4 * f]).norm());
       }
     }
+    {
+      // Not a bound, a fact to know: where the palm (the mesh's wrist joint) carries the mesh's
+      // thumb base and knuckles, against our CMC and MCPs. The thumb metacarpal and the finger
+      // metacarpals span the difference, so the skin between them stretches by that much.
+      HandPose rest;
+      rest.translation = Eigen::Vector3d(0, 0, 500);
+      ASSERT_TRUE(model->evaluate(rest, &kin, false).ok());
+      internal::retargetMeshHand(mesh.rig, kin, &t);
+      std::printf(
+          "[ measured ] %s at rest: the palm carries the mesh's thumb base %.1f mm from "
+          "our CMC, its knuckles",
+          handSideName(side), (apply(t[0], mesh.rig.origin[1]) - kin.keypoints[1]).norm());
+      for (int f = 1; f < kHandNumFingers; ++f) {
+        const int mcp = internal::firstMeshJoint(f) + 1;
+        std::printf(" %.1f", (apply(t[0], mesh.rig.origin[mcp]) - kin.keypoints[1 + 4 * f]).norm());
+      }
+      std::printf(" mm from our MCPs\n");
+    }
     std::printf("[ measured ] %s: joints %.2g mm, bone ends %.2g mm, tips %.2g mm from ours\n",
                 handSideName(side), worst_joint, worst_end, worst_tip);
     EXPECT_LT(worst_joint, 0.01);
