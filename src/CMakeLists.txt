@@ -33,6 +33,9 @@ target_link_libraries(hotrack_objects
   PUBLIC Eigen3::Eigen opencv_core
   PRIVATE opencv_imgproc opencv_imgcodecs Threads::Threads hwy::hwy hwy::hwy_contrib
           hotrack_warnings)
+# tinygltf and its JSON parser, header only and private: nothing of them reaches users.
+target_include_directories(hotrack_objects SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
+target_link_libraries(hotrack_objects PRIVATE nlohmann_json::nlohmann_json)
 if(HOTRACK_CLANG_TIDY_COMMAND)
   set_target_properties(hotrack_objects PROPERTIES CXX_CLANG_TIDY "${HOTRACK_CLANG_TIDY_COMMAND}")
 endif()
@@ -91,6 +94,9 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/models/forest)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/forest/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hotrack/forest
     FILES_MATCHING PATTERN "*.htf" PATTERN "*.md")
 endif()
+# The hand meshes (models/meshes/*/README.md), for rendering with hotrack::MeshHand.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/meshes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/hotrack/meshes
+  FILES_MATCHING PATTERN "*.glb" PATTERN "*.md")
 install(EXPORT hotrackTargets
   NAMESPACE hotrack::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hotrack)

@@ -82,9 +82,11 @@ struct HOTRACK_EXPORT HandRegionOptions {
   /// object; mm², 0 to 1e6, default 400 (a 20 mm face; a 50 mm cube shows 2500–4000).
   double min_object_area_mm2 = 400.0;
   /// The tracker scores frame-alone candidates also by its part classifier's hand probability
-  /// when the classifier offers one (the forests' layer one: HandLikelihood); default true.
-  /// Oracle labels offer none.
-  bool score_by_classifier = true;
+  /// when the classifier offers one (the forests' layer one: HandLikelihood; oracle labels
+  /// offer none). Default false: with the shipped layer one it changes nothing on the six
+  /// sequences (10.98 mm) or SR305 (20.0 px) and keeps more clutter in the distractor scenes
+  /// (docs/accuracy.md); it is for a layer one trained to reject such clutter.
+  bool score_by_classifier = false;
 
   /// ok, or an error naming the field ("hand_region.depth_jump_mm = 0: must be 1 to 500").
   Status validate() const;

@@ -47,6 +47,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,7 @@
 #include "hotrack/export.h"
 #include "hotrack/groundtruth.h"
 #include "hotrack/hand_model.h"
+#include "hotrack/mesh_hand.h"
 #include "hotrack/pose.h"
 #include "hotrack/render.h"
 #include "hotrack/scene.h"
@@ -130,6 +132,14 @@ struct HOTRACK_EXPORT BenchmarkOptions {
   /// as the paper describes them.
   bool distractor_person = false;
   bool distractor_table = false;
+  /// With distractor_table: one of the things has the object's colour (a look-alike that only
+  /// its distance from the hand tells apart). Default off.
+  bool distractor_lookalike = false;
+  /// Set: the hand is drawn as this skinned mesh (hotrack/mesh_hand.h) instead of the capsule
+  /// hand, posed by the same script, so the ground truth is the same; mirrored
+  /// (MeshHand::mirrored) for a script whose hand is of the other side. Contacts were scripted
+  /// on the capsule hand: the mesh's fingertips may sink into the object or stop short of it.
+  std::optional<MeshHand> hand_mesh;
   /// Optional, see SynthProgressCallback.
   SynthProgressCallback progress;
 
@@ -245,6 +255,11 @@ struct HOTRACK_EXPORT TrainingSetOptions {
   bool noise = true;
   SensorNoiseOptions noise_options;
   CameraIntrinsics camera = defaultSynthCamera();
+  /// Set: every hand is drawn as this skinned mesh (hotrack/mesh_hand.h) instead of the
+  /// capsule hand, stretched to each image's perturbed hand model; mirrored
+  /// (MeshHand::mirrored) when it shows the other side than hand_side. Objects are still kept
+  /// clear of the capsule hand: one may touch or graze the mesh by a few mm.
+  std::optional<MeshHand> hand_mesh;
   SynthProgressCallback progress;
 
   Status validate() const;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,7 @@ struct SynthOptions {
   int count = 0;
   std::vector<std::string> distractors;  // benchmark: person, table
   double person = 0, table_objects = 0;  // training: shares of images
+  std::string hand_mesh;  // a .glb, empty for the capsule hand
 };
 
 int fail(const hotrack::Status& status) {
@@ -33,14 +35,26 @@ int fail(const hotrack::Status& status) {
   return 1;
 }
 
+// Loads --hand-mesh into `out` when one was given.
+hotrack::Status loadHandMesh(const SynthOptions& o, std::optional<hotrack::MeshHand>* out) {
+  if (o.hand_mesh.empty()) return hotrack::Status();
+  auto mesh = hotrack::MeshHand::load(o.hand_mesh);
+  if (!mesh) return mesh.status();
+  *out = *mesh;
+  return hotrack::Status();
+}
+
 int runBenchmark(const SynthOptions& o) {
   hotrack::BenchmarkOptions options;
+  hotrack::Status loaded = loadHandMesh(o, &options.hand_mesh);
+  if (!loaded.ok()) return fail(loaded);
   options.frames = o.frames;
   options.seed = o.seed;
   options.noise = o.noise == "on";
   for (const std::string& d : o.distractors) {
     if (d == "person") options.distractor_person = true;
     if (d == "table") options.distractor_table = true;
+    if (d == "lookalike") options.distractor_table = options.distractor_lookalike = true;
   }
   hotrack::Status valid = options.validate();
   if (!valid.ok()) return fail(valid);
@@ -80,6 +94,8 @@ int runBenchmark(const SynthOptions& o) {
 
 int runTraining(const SynthOptions& o) {
   hotrack::TrainingSetOptions options;
+  hotrack::Status loaded = loadHandMesh(o, &options.hand_mesh);
+  if (!loaded.ok()) return fail(loaded);
   options.count = o.count;
   options.seed = o.seed;
   options.person_probability = o.person;
@@ -124,9 +140,14 @@ Command addSynthCommand(CLI::App& app) {
   benchmark
       ->add_option("--distractors", options->distractors,
                    "Comma-separated: person (torso, head and the other arm 150-400 mm behind the "
-                   "hand), table (things on a table 100-300 mm from the hand); default none")
+                   "hand), table (things on a table 100-300 mm from the hand), lookalike (table, "
+                   "one of the things of the object's colour); default none")
       ->delimiter(',')
-      ->check(CLI::IsMember({"person", "table"}));
+      ->check(CLI::IsMember({"person", "table", "lookalike"}));
+  const char* mesh_help =
+      "Draw the hand as this skinned glTF mesh (.glb with a WebXR hand skin, e.g. "
+      "models/meshes/webxr-generic-hand/right.glb) instead of the capsule hand";
+  benchmark->add_option("--hand-mesh", options->hand_mesh, mesh_help);
 
   CLI::App* training = sub->add_subcommand(
       "training", "Write a training set (depth, colour, labels in the sequence format) to DIR");
@@ -143,6 +164,7 @@ Command addSynthCommand(CLI::App& app) {
       ->add_option("--table-objects", options->table_objects,
                    "Share of images with a table that get things on it, 0 to 1 (default 0)")
       ->check(CLI::Range(0.0, 1.0));
+  training->add_option("--hand-mesh", options->hand_mesh, mesh_help);
 
   return [options, benchmark, training] {
     if (benchmark->parsed()) return runBenchmark(*options);

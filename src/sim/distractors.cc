@@ -120,7 +120,7 @@ void addPerson(const std::vector<KeepOut>& keep_out, bool hand_right_of_person,
 }
 
 void addTableObjects(const std::vector<KeepOut>& keep_out, const CameraIntrinsics& camera,
-                     const std::array<std::uint8_t, 3>& object_bgr, SynthRng* rng,
+                     const std::array<std::uint8_t, 3>& object_bgr, bool lookalike, SynthRng* rng,
                      std::vector<RenderPlane>* planes, std::vector<RenderClutter>* out) {
   if (keep_out.empty()) return;
   const RenderPlane* table = nullptr;
@@ -155,7 +155,6 @@ void addTableObjects(const std::vector<KeepOut>& keep_out, const CameraIntrinsic
   const Eigen::Vector3d foot = centre - (up.dot(centre) - table->offset_mm) * up;
 
   const int count = 2 + rng->index(3);
-  const bool same_colour = rng->bernoulli(0.5);
   for (int i = 0; i < count; ++i) {
     for (int attempt = 0; attempt < 30; ++attempt) {
       const int kind = rng->index(3);
@@ -185,7 +184,7 @@ void addTableObjects(const std::vector<KeepOut>& keep_out, const CameraIntrinsic
       const Eigen::Vector2d px = camera.project(pose.translation);
       if (!(px.x() >= 0 && px.y() >= 0 && px.x() < camera.width && px.y() < camera.height))
         continue;
-      if (same_colour && i == 0) thing.bgr = object_bgr;
+      if (lookalike && i == 0) thing.bgr = object_bgr;
       out->push_back(thing);
       break;
     }

@@ -41,10 +41,10 @@ void addPerson(const std::vector<KeepOut>& keep_out, bool hand_right_of_person,
 /// Finds the table among `planes` (a plane whose normal points up, −y, by more than 0.5), or
 /// adds one 0–80 mm below the lowest keep-out ball, leant 20–50° towards the camera. Then stands
 /// 2–4 boxes, cylinders and spheres (40–160 mm) on it, 100–300 mm from the hand, none inside a
-/// keep-out ball, each seen by `camera`; with probability 0.5 one of them has `object_bgr` (a
-/// jar of the object's colour, for the object finder to reject by its distance from the hand).
+/// keep-out ball, each seen by `camera`. With `lookalike` the first has `object_bgr` (a jar of
+/// the object's colour, which only its distance from the hand tells from the object).
 void addTableObjects(const std::vector<KeepOut>& keep_out, const CameraIntrinsics& camera,
-                     const std::array<std::uint8_t, 3>& object_bgr, SynthRng* rng,
+                     const std::array<std::uint8_t, 3>& object_bgr, bool lookalike, SynthRng* rng,
                      std::vector<RenderPlane>* planes, std::vector<RenderClutter>* out);
 
 }  // namespace hotrack::internal
