@@ -159,6 +159,8 @@ class HOTRACK_EXPORT HandRegionFinder {
   HandLikelihood* likelihood_ = nullptr;
   std::vector<int> sample_xs_, sample_ys_;  // a candidate's sampled pixels (image coordinates)
   std::vector<float> sample_p_;
+  std::vector<float> roi_depth_;          // roi-relative foreground depth, mm, 0 none
+  std::vector<std::uint8_t> roi_hand_;    // roi-relative: 1 where a hand (not object) pixel
   std::vector<std::int32_t> labels_;  // component per pixel (roi-relative), -1 none
   std::vector<std::int32_t> queue_;
   std::vector<float> walk_mm_;        // geodesic distance from the arm's roots, mm

@@ -90,17 +90,33 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
   std::fill_n(labels_.begin(), n, -1);
   components_.clear();
 
+  // The roi's foreground depth (hand, else object) and hand flags, copied once row by row: the
+  // passes below read them per pixel and neighbour, where an index division each would cost
+  // more than the rest of the work.
+  if (roi_depth_.size() < image) roi_depth_.resize(image), roi_hand_.resize(image);
+  for (int y = 0; y < rh; ++y) {
+    const float* h = hand_depth_mm + std::size_t(y + ry) * W + rx;
+    const float* o = object_depth_mm + std::size_t(y + ry) * W + rx;
+    float* d = roi_depth_.data() + std::size_t(y) * rw;
+    std::uint8_t* is_hand = roi_hand_.data() + std::size_t(y) * rw;
+    for (int x = 0; x < rw; ++x) {
+      is_hand[x] = h[x] > 0;
+      d[x] = h[x] > 0 ? h[x] : (o[x] > 0 ? o[x] : 0.0f);
+    }
+  }
   // The foreground depth of roi-relative pixel i (hand or object), 0 when none.
-  auto depthAt = [&](std::size_t i) {
-    const std::size_t g = (i / rw + ry) * std::size_t(W) + (i % rw + rx);
-    const float h = hand_depth_mm[g];
-    return h > 0 ? h : object_depth_mm[g];
-  };
-  auto isHand = [&](std::size_t i) {
-    return hand_depth_mm[(i / rw + ry) * std::size_t(W) + (i % rw + rx)] > 0;
+  auto depthAt = [&](std::size_t i) { return roi_depth_[i]; };
+  auto isHand = [&](std::size_t i) { return roi_hand_[i] != 0; };
+  // Roi-relative column and row of pixel i, with one 32-bit division.
+  auto columnRow = [&](std::size_t i, int* x, int* y) {
+    const std::uint32_t row = std::uint32_t(i) / std::uint32_t(rw);
+    *y = int(row);
+    *x = int(std::uint32_t(i) - row * std::uint32_t(rw));
   };
   auto point = [&](std::size_t i, double d) {
-    const double x = double(i % rw + rx), y = double(i / rw + ry);
+    int xi = 0, yi = 0;
+    columnRow(i, &xi, &yi);
+    const double x = double(xi + rx), y = double(yi + ry);
     return Eigen::Vector3d((x - camera.cx) * d * inv_fx, (y - camera.cy) * d * inv_fy, d);
   };
 
@@ -122,7 +138,8 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
       comp.near_mm = std::min(comp.near_mm, d);
       if (hint.has_centre)
         comp.hint_dist2 = std::min(comp.hint_dist2, (point(i, d) - hint.centre_mm).squaredNorm());
-      const int x = int(i % rw), y = int(i / rw);
+      int x = 0, y = 0;
+      columnRow(i, &x, &y);
       const std::size_t nb[4] = {i - 1, i + 1, i - rw, i + rw};
       const bool ok[4] = {x > 0, x + 1 < rw, y > 0, y + 1 < rh};
       for (int k = 0; k < 4; ++k) {
@@ -199,7 +216,8 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
         if (labels_[i] != c) continue;
         const float d = depthAt(i);
         if (d > slice_far) continue;
-        const int x = int(i % rw), y = int(i / rw);
+        int x = 0, y = 0;
+      columnRow(i, &x, &y);
         const int gx = x + rx, gy = y + ry;
         bool root = gx == 0 || gy == 0 || gx == W - 1 || gy == H - 1;
         const std::size_t nb[4] = {i - 1, i + 1, i - rw, i + rw};
@@ -215,7 +233,8 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
       while (head < tail) {
         const std::size_t i = std::size_t(queue_[head++]);
         const float d = depthAt(i);
-        const int x = int(i % rw), y = int(i / rw);
+        int x = 0, y = 0;
+      columnRow(i, &x, &y);
         const double px = d * inv_fx;
         for (int dy = -1; dy <= 1; ++dy) {
           for (int dx = -1; dx <= 1; ++dx) {
@@ -261,8 +280,10 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
         if (!isHand(i)) continue;  // the object is walked through, not counted as hand
         sum += point(i, d);
         if (likelihood_ != nullptr && int(count) % stride == 0) {
-          sample_xs_.push_back(int(i % rw) + rx);
-          sample_ys_.push_back(int(i / rw) + ry);
+          int x = 0, y = 0;
+          columnRow(i, &x, &y);
+          sample_xs_.push_back(x + rx);
+          sample_ys_.push_back(y + ry);
         }
         count += 1;
         area += double(d) * d * inv_fx * inv_fy;
@@ -324,7 +345,8 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
       if (hint.has_object_centre)
         comp.hint_dist2 =
             std::min(comp.hint_dist2, (point(i, d) - hint.object_centre_mm).squaredNorm());
-      const int x = int(i % rw), y = int(i / rw);
+      int x = 0, y = 0;
+      columnRow(i, &x, &y);
       const std::size_t nb[4] = {i - 1, i + 1, i - rw, i + rw};
       const bool ok[4] = {x > 0, x + 1 < rw, y > 0, y + 1 < rh};
       for (int k = 0; k < 4; ++k) {
@@ -363,7 +385,10 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
   const double far = centre.z() + options.window_back_mm * s;
   int x0 = W, x1 = -1, y0 = H, y1 = -1;
   for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t g = (i / rw + ry) * std::size_t(W) + (i % rw + rx);
+    if (!(roi_depth_[i] > 0)) continue;
+    int rx_i = 0, ry_i = 0;
+    columnRow(i, &rx_i, &ry_i);
+    const std::size_t g = std::size_t(ry_i + ry) * std::size_t(W) + std::size_t(rx_i + rx);
     const float h = hand_depth_mm[g], o = object_depth_mm[g];
     if (!(h > 0) && !(o > 0)) continue;
     bool keep = !(h > 0) && object_labels_[i] >= 0 && object_kept_[object_labels_[i]] != 0;
@@ -389,7 +414,7 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
       continue;
     }
     (h > 0 ? region->hand_pixels : region->object_pixels) += 1;
-    const int x = int(i % rw) + rx, y = int(i / rw) + ry;
+    const int x = rx_i + rx, y = ry_i + ry;
     x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
   }
   if (x1 < 0) return Status();
