@@ -106,6 +106,10 @@ struct HOTRACK_EXPORT HandRegionHint {
   /// the largest.
   bool has_object_centre = false;
   Eigen::Vector3d object_centre_mm = Eigen::Vector3d::Zero();
+  /// Without a centre: candidates whose extremity's centre lies within half a hand length of
+  /// one of these (mm, camera frame) are passed over. The tracker adds the last choice when it
+  /// held no hand pixels (a box on the table) and searches again. At most 8, each finite.
+  std::vector<Eigen::Vector3d> excluded_centres_mm;
 };
 
 /// The found hand.

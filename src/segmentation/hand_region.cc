@@ -61,6 +61,12 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
   if (hint.has_object_centre && !(hint.object_centre_mm.allFinite() && hint.object_centre_mm.z() > 0))
     return invalidArgument("hand region: the hint's object centre is not finite or not in front "
                            "of the camera");
+  if (hint.excluded_centres_mm.size() > 8)
+    return invalidArgument("hand region: the hint excludes " +
+                           std::to_string(hint.excluded_centres_mm.size()) +
+                           " centres, at most 8");
+  for (const Eigen::Vector3d& c : hint.excluded_centres_mm)
+    if (!c.allFinite()) return invalidArgument("hand region: an excluded centre is not finite");
   if (hand_depth_mm == nullptr || object_depth_mm == nullptr)
     return invalidArgument("hand region: a depth image is null");
   const int W = camera.width, H = camera.height;
@@ -289,6 +295,10 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
         area += double(d) * d * inv_fx * inv_fy;
       }
       if (count < 1) continue;
+      bool excluded = false;
+      for (const Eigen::Vector3d& e : hint.excluded_centres_mm)
+        excluded = excluded || (sum / count - e).squaredNorm() < 0.25 * hand_length * hand_length;
+      if (excluded) continue;
       ++region->candidates;
       // A hand-sized extremity, near the camera: the hand is held up in front of what else is
       // in view (torso, face, a wall); the depth counts most (a face is hand-sized). With a

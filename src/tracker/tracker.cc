@@ -23,6 +23,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Frame-alone hand candidates passed over after one that held no hand, before the frame counts
+// as without a hand: each retry costs another segmentation and classification.
+constexpr int kCandidateRetries = 2;
+
 double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
@@ -289,31 +293,46 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
   input.setHandLikelihood(options.input.hand_region.score_by_classifier
                               ? dynamic_cast<HandLikelihood*>(classifier.get())
                               : nullptr);
-  HOTRACK_RETURN_IF_ERROR(input.segment(frame, camera, options.input, hint));
-  result->ms.segment = msSince(t);
-
-  // 3: part classification of the hand pixels.
   const PartHistogramView* hist = nullptr;
   PartHistogramView hist_view;
-  if (classifier) {
-    t = Clock::now();
-    PartClassifierInput in;
-    in.frame = frame;
-    in.hand_depth = DepthMmView{input.segmented().handDepthMm(), camera.width, camera.height};
-    in.roi = input.segmented().roi();
-    in.object_mask = input.segmented().objectMask();
-    in.camera = camera;
-    if (initialised) in.previous_hand_rotation = previous.hand.rotation;
-    HOTRACK_RETURN_IF_ERROR(classifier->classify(in, &histograms).withContext("classifier"));
-    hist_view = histograms.view();
-    hist = &hist_view;
-    result->ms.classify = msSince(t);
-  }
+  // A candidate found from the frame alone that holds no hand (a box on the table that the
+  // labels or layer one call background) is passed over and the frame searched again, up to
+  // kCandidateRetries times.
+  Status built;
+  for (int attempt = 0;; ++attempt) {
+    HOTRACK_RETURN_IF_ERROR(input.segment(frame, camera, options.input, hint));
+    result->ms.segment += msSince(t);
 
-  // 4: the data mixtures.
-  t = Clock::now();
-  const Status built = input.buildMixtures(hist);
-  result->ms.mixture = msSince(t);
+    // 3: part classification of the hand pixels.
+    hist = nullptr;
+    if (classifier) {
+      t = Clock::now();
+      PartClassifierInput in;
+      in.frame = frame;
+      in.hand_depth = DepthMmView{input.segmented().handDepthMm(), camera.width, camera.height};
+      in.roi = input.segmented().roi();
+      in.object_mask = input.segmented().objectMask();
+      in.camera = camera;
+      if (initialised) in.previous_hand_rotation = previous.hand.rotation;
+      HOTRACK_RETURN_IF_ERROR(classifier->classify(in, &histograms).withContext("classifier"));
+      hist_view = histograms.view();
+      hist = &hist_view;
+      result->ms.classify += msSince(t);
+    }
+
+    // 4: the data mixtures.
+    t = Clock::now();
+    built = input.buildMixtures(hist);
+    result->ms.mixture += msSince(t);
+    const HandRegion& region = input.handRegion();
+    const bool no_hand =
+        !built.ok() || input.handMixture().size() < options.init.min_hand_gaussians;
+    if (!no_hand || !region.found || region.from_hint || attempt >= kCandidateRetries ||
+        !options.input.hand_region.enabled)
+      break;
+    hint.excluded_centres_mm.push_back(region.centre_mm);
+    t = Clock::now();
+  }
   const DataMixture& hand_data = input.handMixture();
   const DataMixture& object_data = input.objectMixture();
   result->hand_data_gaussians = hand_data.size();

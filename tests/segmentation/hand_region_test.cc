@@ -290,6 +290,36 @@ TEST(HandRegion, TheLikelihoodTurnsTheChoiceFromANearerBlob) {
   finder.setLikelihood(nullptr);
 }
 
+// The tracker's retry: a candidate that held no hand is excluded and the next one is taken.
+TEST(HandRegion, AnExcludedCandidateIsPassedOver) {
+  Scene s;
+  s.hand(90, 120, 520);
+  s.band(90, 239, 560, 90, 150, 525, 14);
+  s.rect(210, 95, 260, 145, 420.0f);  // nearer and hand-sized: chosen first
+  Scene first = s;
+  HandRegionFinder finder;
+  HandRegion region;
+  ASSERT_TRUE(finder.find(first.camera, first.all(), {}, {}, first.depth.data(),
+                          first.object.data(), nullptr, &region).ok());
+  ASSERT_TRUE(region.found);
+  ASSERT_GT(region.centre_mm.x(), 0);
+  HandRegionHint hint;
+  hint.excluded_centres_mm.push_back(region.centre_mm);
+  ASSERT_TRUE(finder.find(s.camera, s.all(), {}, hint, s.depth.data(), s.object.data(), nullptr,
+                          &region).ok());
+  ASSERT_TRUE(region.found);
+  EXPECT_LT(region.centre_mm.x(), 0) << "the hand, once the box is excluded";
+  // Bad exclusions are errors that name them.
+  hint.excluded_centres_mm.assign(9, Eigen::Vector3d(0, 0, 500));
+  hotrack::Status bad = finder.find(s.camera, s.all(), {}, hint, s.depth.data(), s.object.data(),
+                                    nullptr, &region);
+  EXPECT_NE(bad.message().find("at most 8"), std::string::npos) << bad.toString();
+  hint.excluded_centres_mm.assign(1, Eigen::Vector3d(0, std::nan(""), 500));
+  bad = finder.find(s.camera, s.all(), {}, hint, s.depth.data(), s.object.data(), nullptr,
+                    &region);
+  EXPECT_NE(bad.message().find("excluded centre"), std::string::npos) << bad.toString();
+}
+
 TEST(HandRegion, HintTooFarSearchesTheFrameAlone) {
   Scene s;
   s.hand(160, 120, 500);

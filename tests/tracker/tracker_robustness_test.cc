@@ -36,10 +36,13 @@ struct GeneratedSequence {
   std::vector<RgbdFrame> frames;
   PointTable truth;
 
-  GeneratedSequence(BenchmarkSequence kind, int count)
+  GeneratedSequence(BenchmarkSequence kind, int count, bool distractors = false,
+                    std::uint64_t seed = 1)
       : dir(std::string("robust-") + benchmarkSequenceName(kind)) {
     BenchmarkOptions options;
     options.frames = count;
+    options.seed = seed;
+    options.distractor_person = options.distractor_table = distractors;
     EXPECT_TRUE(writeBenchmarkSequence(kind, dir.path(), options).ok());
     auto source = ImageSequenceSource::open(dir.path());
     EXPECT_TRUE(source.ok()) << source.status().toString();
@@ -394,6 +397,30 @@ TEST(TrackerRecovery, TheObjectIsFoundAgainAfterItLeftTheView) {
               found);
   EXPECT_GE(found, 0);
   EXPECT_LT(found, 10);
+}
+
+// A box on the table in front of the hand is the frame-alone finder's first choice in Grasp2
+// with these distractors (seed 11); the oracle labels call it background. The tracker passes
+// it over and searches again (kCandidateRetries): once it reported "no hand" on every frame.
+TEST(TrackerRecovery, ACandidateWithoutHandPixelsIsPassedOverWithLabels) {
+  const GeneratedSequence s(BenchmarkSequence::kGrasp2, 6, true, 11);
+  auto tracker = trackerFor(s, true);
+  ASSERT_NE(tracker, nullptr);
+  int tracked = 0;
+  double worst = 0;
+  for (int i = 0; i < int(s.frames.size()); ++i) {
+    TrackResult r;
+    ASSERT_TRUE(tracker->track(s.frames[std::size_t(i)].view(), &r).ok());
+    if (!tracking(r.status)) continue;
+    ++tracked;
+    const double e = fingertipError(s, i, r);
+    if (std::isfinite(e)) worst = std::max(worst, e);
+  }
+  std::printf("Grasp2 with distractors, oracle labels: %d of %zu frames tracked, worst "
+              "fingertip error %.1f mm\n",
+              tracked, s.frames.size(), worst);
+  EXPECT_EQ(tracked, int(s.frames.size()));
+  EXPECT_LT(worst, 40.0);
 }
 
 // ---- Random depth ----
