@@ -26,6 +26,27 @@ using Clock = std::chrono::steady_clock;
 // Frame-alone hand candidates passed over after one that held no hand, before the frame counts
 // as without a hand: each retry costs another segmentation and classification.
 constexpr int kCandidateRetries = 2;
+// A frame-alone candidate is hand-like when the classifier's most likely class is a hand part
+// on at least this share of its kept pixels (a hand with its stretch of forearm: 0.6–0.9).
+constexpr double kMinHandShare = 0.5;
+
+// The share of the kept hand-depth pixels of `roi` whose most likely class is a hand part.
+double handShare(const float* hand_depth_mm, const PartHistogramView& h, const PixelRect& roi) {
+  long kept = 0, hand = 0;
+  for (int y = roi.y; y < roi.y + roi.height; ++y) {
+    for (int x = roi.x; x < roi.x + roi.width; ++x) {
+      const std::size_t i = std::size_t(y) * std::size_t(h.width) + std::size_t(x);
+      if (!(hand_depth_mm[i] > 0)) continue;
+      const float* b = h.data + i * kNumPartLabels;
+      int best = 0;
+      for (int k = 1; k < kNumPartLabels; ++k)
+        if (b[k] > b[best]) best = k;
+      ++kept;
+      hand += best >= int(PartLabel::kPalm) && best <= int(PartLabel::kLittle);
+    }
+  }
+  return kept ? double(hand) / double(kept) : 0.0;
+}
 
 double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -296,10 +317,12 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
   const PartHistogramView* hist = nullptr;
   PartHistogramView hist_view;
   // A candidate found from the frame alone that holds no hand (a box on the table that the
-  // labels or layer one call background) is passed over and the frame searched again, up to
-  // kCandidateRetries times.
+  // labels call background), or that the classifier calls mostly not hand (under
+  // kMinHandShare of its pixels: a fruit in front of the hand), is passed over and the frame
+  // searched again, up to kCandidateRetries times; when none is hand-like, the most hand-like
+  // one that has hand data is taken.
   Status built;
-  for (int attempt = 0;; ++attempt) {
+  auto runAttempt = [&]() -> Status {
     HOTRACK_RETURN_IF_ERROR(input.segment(frame, camera, options.input, hint));
     result->ms.segment += msSince(t);
 
@@ -324,14 +347,39 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
     t = Clock::now();
     built = input.buildMixtures(hist);
     result->ms.mixture += msSince(t);
+    return Status();
+  };
+  double best_share = -1;
+  std::size_t best_exclusions = 0;
+  for (int attempt = 0;; ++attempt) {
+    HOTRACK_RETURN_IF_ERROR(runAttempt());
     const HandRegion& region = input.handRegion();
     const bool no_hand =
         !built.ok() || input.handMixture().size() < options.init.min_hand_gaussians;
-    if (!no_hand || !region.found || region.from_hint || attempt >= kCandidateRetries ||
-        !options.input.hand_region.enabled)
-      break;
+    const double share = hist != nullptr && !no_hand
+                             ? handShare(input.segmented().handDepthMm(), *hist,
+                                         input.segmented().roi())
+                             : (no_hand ? -1.0 : 1.0);
+    const bool searching = region.found && !region.from_hint &&
+                           options.input.hand_region.enabled;
+    if (!searching || share >= kMinHandShare) break;
+    if (share > best_share) best_share = share, best_exclusions = hint.excluded_centres_mm.size();
+    if (attempt >= kCandidateRetries) break;
     hint.excluded_centres_mm.push_back(region.centre_mm);
     t = Clock::now();
+  }
+  {
+    const bool no_hand =
+        !built.ok() || input.handMixture().size() < options.init.min_hand_gaussians;
+    const double share = hist != nullptr && !no_hand
+                             ? handShare(input.segmented().handDepthMm(), *hist,
+                                         input.segmented().roi())
+                             : (no_hand ? -1.0 : 1.0);
+    if (best_share >= 0 && share < best_share) {  // back to the most hand-like candidate
+      hint.excluded_centres_mm.resize(best_exclusions);
+      t = Clock::now();
+      HOTRACK_RETURN_IF_ERROR(runAttempt());
+    }
   }
   const DataMixture& hand_data = input.handMixture();
   const DataMixture& object_data = input.objectMixture();
