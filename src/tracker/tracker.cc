@@ -349,17 +349,18 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
     result->ms.mixture += msSince(t);
     return Status();
   };
+  // The last attempt's hand share: −1 without hand data, 1 without a classifier.
+  auto attemptShare = [&]() {
+    if (!built.ok() || input.handMixture().size() < options.init.min_hand_gaussians) return -1.0;
+    if (hist == nullptr) return 1.0;
+    return handShare(input.segmented().handDepthMm(), *hist, input.segmented().roi());
+  };
   double best_share = -1;
   std::size_t best_exclusions = 0;
   for (int attempt = 0;; ++attempt) {
     HOTRACK_RETURN_IF_ERROR(runAttempt());
     const HandRegion& region = input.handRegion();
-    const bool no_hand =
-        !built.ok() || input.handMixture().size() < options.init.min_hand_gaussians;
-    const double share = hist != nullptr && !no_hand
-                             ? handShare(input.segmented().handDepthMm(), *hist,
-                                         input.segmented().roi())
-                             : (no_hand ? -1.0 : 1.0);
+    const double share = attemptShare();
     const bool searching = region.found && !region.from_hint &&
                            options.input.hand_region.enabled;
     if (!searching || share >= kMinHandShare) break;
@@ -368,18 +369,10 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
     hint.excluded_centres_mm.push_back(region.centre_mm);
     t = Clock::now();
   }
-  {
-    const bool no_hand =
-        !built.ok() || input.handMixture().size() < options.init.min_hand_gaussians;
-    const double share = hist != nullptr && !no_hand
-                             ? handShare(input.segmented().handDepthMm(), *hist,
-                                         input.segmented().roi())
-                             : (no_hand ? -1.0 : 1.0);
-    if (best_share >= 0 && share < best_share) {  // back to the most hand-like candidate
-      hint.excluded_centres_mm.resize(best_exclusions);
-      t = Clock::now();
-      HOTRACK_RETURN_IF_ERROR(runAttempt());
-    }
+  if (best_share >= 0 && attemptShare() < best_share) {  // back to the most hand-like one
+    hint.excluded_centres_mm.resize(best_exclusions);
+    t = Clock::now();
+    HOTRACK_RETURN_IF_ERROR(runAttempt());
   }
   const DataMixture& hand_data = input.handMixture();
   const DataMixture& object_data = input.objectMixture();
