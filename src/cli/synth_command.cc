@@ -28,6 +28,7 @@ struct SynthOptions {
   std::vector<std::string> distractors;  // benchmark: person, table
   double person = 0, table_objects = 0;  // training: shares of images
   std::string hand_mesh;  // a .glb, empty for the capsule hand
+  std::string resolution = "320x240";  // benchmark: 320x240 or 640x480
 };
 
 int fail(const hotrack::Status& status) {
@@ -55,6 +56,11 @@ int runBenchmark(const SynthOptions& o) {
     if (d == "person") options.distractor_person = true;
     if (d == "table") options.distractor_table = true;
     if (d == "lookalike") options.distractor_table = options.distractor_lookalike = true;
+  }
+  if (o.resolution == "640x480") {  // the same field of view, twice the pixels each way
+    hotrack::CameraIntrinsics& c = options.camera;
+    c.width *= 2, c.height *= 2;
+    c.fx *= 2, c.fy *= 2, c.cx *= 2, c.cy *= 2;
   }
   hotrack::Status valid = options.validate();
   if (!valid.ok()) return fail(valid);
@@ -148,6 +154,10 @@ Command addSynthCommand(CLI::App& app) {
       "Draw the hand as this skinned glTF mesh (.glb with a WebXR hand skin, e.g. "
       "models/meshes/webxr-generic-hand/right.glb) instead of the capsule hand";
   benchmark->add_option("--hand-mesh", options->hand_mesh, mesh_help);
+  benchmark
+      ->add_option("--resolution", options->resolution,
+                   "320x240 (default) or 640x480: the same field of view at twice the pixels")
+      ->check(CLI::IsMember({"320x240", "640x480"}));
 
   CLI::App* training = sub->add_subcommand(
       "training", "Write a training set (depth, colour, labels in the sequence format) to DIR");

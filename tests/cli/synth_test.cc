@@ -51,6 +51,21 @@ TEST(SynthCommand, BenchmarkWithDistractorsDrawsMoreInTheDepthCut) {
   EXPECT_GT(nearer, 2000) << "a person and things on a table come in front of the wall";
 }
 
+TEST(SynthCommand, BenchmarkAt640x480HasTheSameFieldOfView) {
+  TempDir scratch("cli-synth"), dir("cli-synth-640");
+  const CliRun run = runCli("synth benchmark --out '" + dir.path() +
+                                "' --frames 1 --noise off --resolution 640x480",
+                            scratch);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  auto source = hotrack::ImageSequenceSource::open(dir.file("Rigid"));
+  ASSERT_TRUE(source.ok()) << source.status().toString();
+  const hotrack::CameraIntrinsics c = (*source)->intrinsics();
+  EXPECT_EQ(c.width, 640);
+  EXPECT_EQ(c.height, 480);
+  EXPECT_NEAR(c.fx, 2 * 224.502, 1e-6);
+  EXPECT_NEAR(c.cx, 320.0, 1e-6);
+}
+
 TEST(SynthCommand, TrainingWritesASet) {
   TempDir scratch("cli-synth"), dir("cli-synth-train");
   const CliRun run =
@@ -80,6 +95,9 @@ TEST(SynthCommand, BadCommandLinesFailWithAMessage) {
   run = runCli("synth benchmark --out /tmp/x --distractors person,sofa", scratch);
   EXPECT_NE(run.exit_code, 0);
   EXPECT_NE(run.err.find("sofa"), std::string::npos) << run.err;
+  run = runCli("synth benchmark --out /tmp/x --resolution 800x600", scratch);
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.err.find("800x600"), std::string::npos) << run.err;
   run = runCli("synth training --out /tmp/x --count 2 --person 1.5", scratch);
   EXPECT_NE(run.exit_code, 0);
   EXPECT_NE(run.err.find("--person"), std::string::npos) << run.err;
