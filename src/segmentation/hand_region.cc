@@ -126,36 +126,46 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
     return Eigen::Vector3d((x - camera.cx) * d * inv_fx, (y - camera.cy) * d * inv_fy, d);
   };
 
-  // 1. Depth-connected components (4-neighbours, the jump rule), with their sizes.
-  for (std::size_t seed = 0; seed < n; ++seed) {
-    if (labels_[seed] >= 0 || !(depthAt(seed) > 0)) continue;
-    const int c = static_cast<int>(components_.size());
-    Component comp;
-    comp.near_mm = std::numeric_limits<float>::max();
-    comp.hint_dist2 = std::numeric_limits<double>::max();
+  // Labels `c` the foreground pixels 4-connected to `seed` under the jump rule that `member`
+  // accepts and `labels` has not labelled yet, breadth first, calling visit(i, depth) on each.
+  auto flood = [&](std::size_t seed, int c, std::vector<std::int32_t>& labels, auto&& member,
+                   auto&& visit) {
     std::size_t head = 0, tail = 0;
     queue_[tail++] = static_cast<std::int32_t>(seed);
-    labels_[seed] = c;
+    labels[seed] = c;
     while (head < tail) {
       const std::size_t i = std::size_t(queue_[head++]);
       const float d = depthAt(i);
-      ++comp.pixels;
-      if (isHand(i)) comp.area_mm2 += double(d) * d * inv_fx * inv_fy;
-      comp.near_mm = std::min(comp.near_mm, d);
-      if (hint.has_centre)
-        comp.hint_dist2 = std::min(comp.hint_dist2, (point(i, d) - hint.centre_mm).squaredNorm());
+      visit(i, d);
       int x = 0, y = 0;
       columnRow(i, &x, &y);
       const std::size_t nb[4] = {i - 1, i + 1, i - rw, i + rw};
       const bool ok[4] = {x > 0, x + 1 < rw, y > 0, y + 1 < rh};
       for (int k = 0; k < 4; ++k) {
-        if (!ok[k] || labels_[nb[k]] >= 0) continue;
+        if (!ok[k] || labels[nb[k]] >= 0 || !member(nb[k])) continue;
         const float dn = depthAt(nb[k]);
         if (!(dn > 0) || std::abs(dn - d) > jump) continue;
-        labels_[nb[k]] = c;
+        labels[nb[k]] = c;
         queue_[tail++] = static_cast<std::int32_t>(nb[k]);
       }
     }
+  };
+
+  // 1. Depth-connected components (4-neighbours, the jump rule), with their sizes.
+  for (std::size_t seed = 0; seed < n; ++seed) {
+    if (labels_[seed] >= 0 || !(depthAt(seed) > 0)) continue;
+    Component comp;
+    comp.near_mm = std::numeric_limits<float>::max();
+    comp.hint_dist2 = std::numeric_limits<double>::max();
+    flood(seed, static_cast<int>(components_.size()), labels_, [](std::size_t) { return true; },
+          [&](std::size_t i, float d) {
+            ++comp.pixels;
+            if (isHand(i)) comp.area_mm2 += double(d) * d * inv_fx * inv_fy;
+            comp.near_mm = std::min(comp.near_mm, d);
+            if (hint.has_centre)
+              comp.hint_dist2 =
+                  std::min(comp.hint_dist2, (point(i, d) - hint.centre_mm).squaredNorm());
+          });
     components_.push_back(comp);
   }
   region->components = static_cast<int>(components_.size());
@@ -336,37 +346,22 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
   object_components_.clear();
   for (std::size_t seed = 0; seed < n; ++seed) {
     if (object_labels_[seed] >= 0 || isHand(seed) || !(depthAt(seed) > 0)) continue;
-    const int c = static_cast<int>(object_components_.size());
     ObjectComponent comp;
     comp.hint_dist2 = std::numeric_limits<double>::max();
     comp.centre_dist2 = std::numeric_limits<double>::max();
-    std::size_t head = 0, tail = 0;
-    queue_[tail++] = static_cast<std::int32_t>(seed);
-    object_labels_[seed] = c;
-    while (head < tail) {
-      const std::size_t i = std::size_t(queue_[head++]);
-      const float d = depthAt(i);
-      comp.area_mm2 += double(d) * d * inv_fx * inv_fy;
-      if (chosen >= 0) {
-        const double d2 = (point(i, d) - centre).squaredNorm();
-        comp.centre_dist2 = std::min(comp.centre_dist2, d2);
-        if (d2 <= keep_r2) comp.held = true;
-      }
-      if (hint.has_object_centre)
-        comp.hint_dist2 =
-            std::min(comp.hint_dist2, (point(i, d) - hint.object_centre_mm).squaredNorm());
-      int x = 0, y = 0;
-      columnRow(i, &x, &y);
-      const std::size_t nb[4] = {i - 1, i + 1, i - rw, i + rw};
-      const bool ok[4] = {x > 0, x + 1 < rw, y > 0, y + 1 < rh};
-      for (int k = 0; k < 4; ++k) {
-        if (!ok[k] || object_labels_[nb[k]] >= 0 || isHand(nb[k])) continue;
-        const float dn = depthAt(nb[k]);
-        if (!(dn > 0) || std::abs(dn - d) > jump) continue;
-        object_labels_[nb[k]] = c;
-        queue_[tail++] = static_cast<std::int32_t>(nb[k]);
-      }
-    }
+    flood(seed, static_cast<int>(object_components_.size()), object_labels_,
+          [&](std::size_t i) { return !isHand(i); },
+          [&](std::size_t i, float d) {
+            comp.area_mm2 += double(d) * d * inv_fx * inv_fy;
+            if (chosen >= 0) {
+              const double d2 = (point(i, d) - centre).squaredNorm();
+              comp.centre_dist2 = std::min(comp.centre_dist2, d2);
+              if (d2 <= keep_r2) comp.held = true;
+            }
+            if (hint.has_object_centre)
+              comp.hint_dist2 =
+                  std::min(comp.hint_dist2, (point(i, d) - hint.object_centre_mm).squaredNorm());
+          });
     object_components_.push_back(comp);
   }
   object_kept_.assign(object_components_.size(), 0);

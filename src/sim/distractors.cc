@@ -46,18 +46,26 @@ bool clearOf(const std::vector<KeepOut>& keep_out, const Eigen::Vector3d& centre
 
 }  // namespace
 
-void appendKeepOut(const HandKinematics& kinematics, double forearm_length_mm,
-                   double forearm_width_mm, const ObjectShapeSpec& object,
-                   const RigidPose& cam_from_object, std::vector<KeepOut>* out) {
+void appendKeepOut(const RenderScene& scene, const HandKinematics& kinematics,
+                   std::vector<KeepOut>* out) {
   for (const IsotropicGaussian& g : kinematics.gaussians)
     out->push_back({g.mean, 2 * g.sigma + 30});
   // The forearm runs from the wrist back along the palm's −y (render_hand.cc).
   const RigidPose& palm = kinematics.cam_from_bone[static_cast<int>(HandBone::kPalm)];
-  for (double s = 40; s <= forearm_length_mm; s += 40)
-    out->push_back(
-        {palm.translation - s * palm.rotation.col(1), 0.6 * forearm_width_mm + 30, true});
-  if (object.shape != ObjectShape::kNone)
-    out->push_back({cam_from_object.translation, 0.5 * object.size_mm.norm() + 30});
+  for (double s = 40; s <= scene.forearm_length_mm; s += 40)
+    out->push_back({palm.translation - s * palm.rotation.col(1),
+                    0.6 * scene.forearm_width_mm + 30, true});
+  if (scene.object.shape != ObjectShape::kNone)
+    out->push_back({scene.cam_from_object.translation, 0.5 * scene.object.size_mm.norm() + 30});
+}
+
+RenderPlane tablePlane(const Eigen::Vector3d& up, double offset_mm, SynthRng* rng) {
+  RenderPlane p;
+  p.normal = up;
+  p.offset_mm = offset_mm;
+  const std::uint8_t grey = static_cast<std::uint8_t>(90 + rng->index(90));
+  p.bgr = {{grey, static_cast<std::uint8_t>(grey + 5), static_cast<std::uint8_t>(grey + 10)}};
+  return p;
 }
 
 void addPerson(const std::vector<KeepOut>& keep_out, bool hand_right_of_person,
@@ -141,12 +149,8 @@ void addTableObjects(const std::vector<KeepOut>& keep_out, const CameraIntrinsic
     double lowest = std::numeric_limits<double>::infinity();
     for (const KeepOut& k : keep_out)  // the forearm may rest on the table or pass through it
       if (!k.forearm) lowest = std::min(lowest, up.dot(k.centre) - k.radius_mm);
-    RenderPlane p;
-    p.normal = up;
-    p.offset_mm = lowest - rng->uniform(0, 80);
-    const std::uint8_t grey = static_cast<std::uint8_t>(90 + rng->index(90));
-    p.bgr = {{grey, static_cast<std::uint8_t>(grey + 5), static_cast<std::uint8_t>(grey + 10)}};
-    planes->push_back(p);
+    const double offset = lowest - rng->uniform(0, 80);
+    planes->push_back(tablePlane(up, offset, rng));
     table = &planes->back();
   }
   const Eigen::Vector3d up = table->normal;

@@ -22,12 +22,14 @@ struct KeepOut {
   bool forearm = false;  // the person stands behind the hand, not behind its forearm
 };
 
-/// The keep-out balls of a posed hand (its Gaussians, 2σ plus 30 mm), of its forearm (balls of
-/// the forearm's width plus 30 mm every 40 mm of `forearm_length_mm`) and, if there is one, of
-/// the object (its bounding sphere plus 30 mm).
-void appendKeepOut(const HandKinematics& kinematics, double forearm_length_mm,
-                   double forearm_width_mm, const ObjectShapeSpec& object,
-                   const RigidPose& cam_from_object, std::vector<KeepOut>* out);
+/// The keep-out balls of the scene's hand, posed in `kinematics` (its Gaussians, 2σ plus
+/// 30 mm), of its forearm (balls of the forearm's width plus 30 mm every 40 mm of its length)
+/// and, if there is one, of the object (its bounding sphere plus 30 mm).
+void appendKeepOut(const RenderScene& scene, const HandKinematics& kinematics,
+                   std::vector<KeepOut>* out);
+
+/// A table plane with normal `up` at `offset_mm`, in a grey drawn from `rng`.
+RenderPlane tablePlane(const Eigen::Vector3d& up, double offset_mm, SynthRng* rng);
 
 /// Adds a person whose front is 150–400 mm behind the farthest hand keep-out ball (the hand is held
 /// up in front of the body): a torso (box about 380 × 520 × 220 mm, turned up to 25° about the

@@ -105,13 +105,10 @@ Status writeBenchmarkSequence(BenchmarkSequence kind, const std::string& dir,
     std::vector<internal::KeepOut> keep_out;
     HandKinematics kin;
     for (int i = 0; i < info.frames; i += 5) {
-      auto state = script->stateAt(i / options.fps);
-      if (!state) return state.status();
-      HOTRACK_RETURN_IF_ERROR(script->handModel().evaluate(state->hand_pose, &kin, false));
       auto scene = script->sceneAt(i / options.fps);
       if (!scene) return scene.status();
-      internal::appendKeepOut(kin, scene->forearm_length_mm, scene->forearm_width_mm,
-                              script->object(), state->cam_from_object, &keep_out);
+      HOTRACK_RETURN_IF_ERROR(script->handModel().evaluate(scene->hand_pose, &kin, false));
+      internal::appendKeepOut(*scene, kin, &keep_out);
     }
     internal::SynthRng rng(internal::deriveSeed(
         options.seed, kBenchmarkClutterStream + static_cast<std::uint64_t>(kind), 0));
@@ -122,8 +119,7 @@ Status writeBenchmarkSequence(BenchmarkSequence kind, const std::string& dir,
       internal::addPerson(keep_out, hand_right, PartLabel::kBackground, &rng, &clutter);
     if (options.distractor_table)
       internal::addTableObjects(keep_out, options.camera, script->objectBgr(),
-                                options.distractor_lookalike, &rng, &planes,
-                                &clutter);
+                                options.distractor_lookalike, &rng, &planes, &clutter);
   }
 
   PointTable table;

@@ -112,12 +112,8 @@ Status addTable(const HandModel& model, const RenderScene& scene, HandKinematics
   if (scene.object.shape != ObjectShape::kNone)
     lowest = std::min(lowest, up.dot(scene.cam_from_object.translation) -
                                   0.9 * scene.object.size_mm.maxCoeff());
-  RenderPlane table;
-  table.normal = up;
-  table.offset_mm = lowest - rng->uniform(0, 60);
-  const std::uint8_t grey = static_cast<std::uint8_t>(90 + rng->index(90));
-  table.bgr = {{grey, static_cast<std::uint8_t>(grey + 5), static_cast<std::uint8_t>(grey + 10)}};
-  planes->push_back(table);
+  const double offset = lowest - rng->uniform(0, 60);
+  planes->push_back(internal::tablePlane(up, offset, rng));
   return Status();
 }
 
@@ -376,8 +372,7 @@ Status TrainingImageGenerator::generate(std::int64_t index, TrainingImage* out) 
   if (person || objects) {
     HOTRACK_RETURN_IF_ERROR(model.evaluate(scene.hand_pose, &m.kinematics, false));
     std::vector<internal::KeepOut> keep_out;
-    internal::appendKeepOut(m.kinematics, scene.forearm_length_mm, scene.forearm_width_mm,
-                            scene.object, scene.cam_from_object, &keep_out);
+    internal::appendKeepOut(scene, m.kinematics, &keep_out);
     if (person)
       internal::addPerson(keep_out, clutter_rng.bernoulli(0.5), PartLabel::kArm, &clutter_rng,
                           &scene.clutter);

@@ -261,22 +261,25 @@ class SplitLikelihood final : public hotrack::HandLikelihood {
   int split_;
 };
 
+// A hand with its forearm from the image's bottom, and a box on the table beside it that is
+// nearer and hand-sized: the frame-alone score's first choice.
+Scene handBesideANearerBox() {
+  Scene s;
+  s.hand(90, 120, 520);
+  s.band(90, 239, 560, 90, 150, 525, 14);
+  s.rect(210, 95, 260, 145, 420.0f);
+  return s;
+}
+
 TEST(HandRegion, TheLikelihoodTurnsTheChoiceFromANearerBlob) {
-  auto build = [](Scene* s) {
-    s->hand(90, 120, 520);
-    s->band(90, 239, 560, 90, 150, 525, 14);  // its forearm from the image's bottom
-    s->rect(210, 95, 260, 145, 420.0f);       // a box on the table, nearer and hand-sized
-  };
-  Scene plain;
-  build(&plain);
+  Scene plain = handBesideANearerBox();
   HandRegionFinder finder;
   HandRegion region;
   ASSERT_TRUE(finder.find(plain.camera, plain.all(), {}, {}, plain.depth.data(),
                           plain.object.data(), nullptr, &region).ok());
   ASSERT_TRUE(region.found);
   EXPECT_GT(region.centre_mm.x(), 0) << "without a likelihood the nearer box is taken";
-  Scene scored;
-  build(&scored);
+  Scene scored = handBesideANearerBox();
   SplitLikelihood likelihood(170);
   finder.setLikelihood(&likelihood);
   ASSERT_TRUE(finder.find(scored.camera, scored.all(), {}, {}, scored.depth.data(),
@@ -292,10 +295,7 @@ TEST(HandRegion, TheLikelihoodTurnsTheChoiceFromANearerBlob) {
 
 // The tracker's retry: a candidate that held no hand is excluded and the next one is taken.
 TEST(HandRegion, AnExcludedCandidateIsPassedOver) {
-  Scene s;
-  s.hand(90, 120, 520);
-  s.band(90, 239, 560, 90, 150, 525, 14);
-  s.rect(210, 95, 260, 145, 420.0f);  // nearer and hand-sized: chosen first
+  Scene s = handBesideANearerBox();
   Scene first = s;
   HandRegionFinder finder;
   HandRegion region;
