@@ -56,6 +56,11 @@ printf "%-14s %14s %14s %14s %10s %10s\n" configuration fingertips_mm object_mm 
   "<=30mm" median_ms > "$summary"
 for config in $configs; do
   flags=$(flags_of "$config")
+  # The oracle (the sequences' labels/) only by name: `hotrack track` defaults to the forests.
+  case " $flags ${EXTRA_FLAGS:-} " in
+    *" --labels "*) ;;
+    *) flags="--labels oracle $flags" ;;
+  esac
   overlay=0
   if [ "$config" = full ]; then overlay=10; fi
   for s in "${sequences[@]}"; do

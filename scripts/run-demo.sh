@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # README command (a): installs what is needed, builds, and runs the main job: generates the six
 # benchmark sequences (rendered hand and object with sensor noise, ground truth, labels), tracks
-# each with `hotrack track` (automatic initialisation, oracle part labels; the library itself defaults to the forests), and evaluates them
+# each with `hotrack track` (the defaults: automatic initialisation, the shipped forests; the sequences' labels/ are
+# used only to evaluate), and evaluates them
 # with `hotrack eval`: the paper's Table 1 on the console and in accuracy.json, the Fig. 4b
 # consistency plot, overlay pictures of the tracked skeleton and object, and a video per
 # sequence.

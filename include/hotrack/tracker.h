@@ -154,8 +154,12 @@ struct HOTRACK_EXPORT TrackerOptions {
   /// labels unless setPartClassifier gives a classifier, e.g. the oracle).
   PartClassifierChoice part_classifier = PartClassifierChoice::kForest;
   ForestClassifierOptions forest;
-  /// The defaults for a recorded sequence: its camera, hand side and scale, and the object's
-  /// colour range when sequence.yaml gives one.
+  /// The object create() fits (ObjectModel::fromShape with the default fit): shape kNone
+  /// (default) tracks the hand alone; setObjectModel() replaces it later. Sizes in mm, each
+  /// positive and at most 10^6 mm (create() names "tracker.object.size_mm[i]" otherwise).
+  ObjectShapeSpec object;
+  /// The defaults for a recorded sequence: its camera, hand side and scale, its object (shape and
+  /// size from sequence.yaml), and the object's colour range when sequence.yaml gives one.
   static TrackerOptions forSequence(const SequenceInfo& info);
   /// ok, or the first error, naming the option ("tracker.label_preference = 0: must be in
   /// [0.5, 2]", "optimizer.iterations = 0: …").

@@ -32,7 +32,7 @@ namespace fs = std::filesystem;
 struct TrackCliOptions {
   std::string sequence;
   std::string out;
-  std::string labels = "auto";
+  std::string labels = "forest";
   std::string forest_dir;
   bool no_viewpoint_selection = false;
   int overlay_every = 1;
@@ -114,17 +114,11 @@ std::string frameName(std::int64_t index) {
 }
 
 // Applies the command line's choices to the tracker options; an error names the flag.
-// --labels auto: the sequence's own labels when it has them (synthetic data), else the forests.
-// Not the forests everywhere: on the generated sequences with a table (Grasp1, Grasp2) the
-// shipped forests, trained without one, lose the hand (docs/forest.md).
-std::string chosenLabels(const TrackCliOptions& o, bool has_labels) {
-  if (o.labels != "auto") return o.labels;
-  return has_labels ? "oracle" : "forest";
-}
-
-hotrack::Status applyFlags(const TrackCliOptions& o, bool has_labels,
-                           hotrack::TrackerOptions* options) {
-  const std::string labels = chosenLabels(o, has_labels);
+// --labels forest (the default): the shipped forests. The sequence's own labels/ are the answer
+// key and enter the tracker only when asked for (--labels oracle, an ablation), so that a user
+// who evaluates on a labelled dataset gets the tracker's figures, not the oracle's.
+hotrack::Status applyFlags(const TrackCliOptions& o, hotrack::TrackerOptions* options) {
+  const std::string& labels = o.labels;
   if (labels == "forest") {
     options->part_classifier = hotrack::PartClassifierChoice::kForest;
     options->forest.model_dir = o.forest_dir;
@@ -134,7 +128,7 @@ hotrack::Status applyFlags(const TrackCliOptions& o, bool has_labels,
     options->part_classifier = hotrack::PartClassifierChoice::kNone;
   } else {
     return hotrack::invalidArgument("--labels " + o.labels +
-                                    ": must be auto, forest, oracle or none");
+                                    ": must be forest, oracle or none");
   }
   if (o.proposals == "both") {
     options->proposals = hotrack::ProposalMode::kBoth;
@@ -230,7 +224,7 @@ int run(const TrackCliOptions& o) {
   if (!source) return fail(source.status());
   const hotrack::SequenceInfo& info = (*source)->info();
   hotrack::TrackerOptions options = hotrack::TrackerOptions::forSequence(info);
-  hotrack::Status status = applyFlags(o, (*source)->hasLabels(), &options);
+  hotrack::Status status = applyFlags(o, &options);
   if (!status.ok()) return fail(status);
   auto tracker = hotrack::Tracker::create(options);
   if (!tracker) return fail(tracker.status());
@@ -249,7 +243,7 @@ int run(const TrackCliOptions& o) {
   }
   std::string classifier_name =
       options.part_classifier == hotrack::PartClassifierChoice::kForest ? "forest" : "none";
-  if (chosenLabels(o, (*source)->hasLabels()) == "oracle") {
+  if (o.labels == "oracle") {
     auto oracle = hotrack::OracleLabelClassifier::fromSequence(o.sequence);
     if (!oracle) return fail(oracle.status());
     (*tracker)->setPartClassifier(std::shared_ptr<hotrack::PartClassifier>(std::move(*oracle)));
@@ -431,8 +425,8 @@ Command addTrackCommand(CLI::App& app) {
       ->required();
   sub->add_option("--out", o->out, "Output directory")->required();
   sub->add_option("--labels", o->labels,
-                  "Part labels for E_s: auto (the sequence's labels/ when it has them, else "
-                  "the forests), forest (the shipped forests), oracle (labels/), none")
+                  "Part labels for E_s: forest (the shipped forests), oracle (the sequence's "
+                  "labels/, the answer key: an ablation), none")
       ->capture_default_str();
   sub->add_option("--forest", o->forest_dir,
                   "Forest directory (hand_arm.htf, parts_*.htf); default: the shipped forests");

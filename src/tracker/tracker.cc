@@ -532,6 +532,11 @@ Expected<std::unique_ptr<Tracker>> Tracker::create(const TrackerOptions& options
   auto model = HandModel::defaultModel(options.hand_side, options.hand_scale);
   HOTRACK_RETURN_IF_ERROR(model.status());
   impl->hand_model = *model;
+  if (options.object.shape != ObjectShape::kNone) {
+    auto object = ObjectModel::fromShape(options.object);
+    if (!object) return object.status().withContext("tracker.object");
+    impl->object_model = std::move(object).value();
+  }
   HOTRACK_RETURN_IF_ERROR(impl->build());
   if (options.part_classifier == PartClassifierChoice::kForest) {
     ForestClassifierOptions forest = options.forest;

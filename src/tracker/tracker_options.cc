@@ -15,6 +15,7 @@ TrackerOptions TrackerOptions::forSequence(const SequenceInfo& info) {
   o.camera = info.camera;
   o.hand_side = info.hand_side;
   o.hand_scale = info.hand_scale;
+  o.object = info.object;
   if (info.has_hsv) {
     HsvRange range;
     range.h_low = info.hsv_low[0];

@@ -112,7 +112,7 @@ TEST(TrackCommand, WritesTheTableTheSummaryTheOverlaysAndAVideo) {
     ASSERT_TRUE(summary["stage_median_ms"].contains(stage)) << stage;
     EXPECT_GE(summary["stage_median_ms"][stage].get<double>(), 0.0);
   }
-  EXPECT_EQ(summary.value("classifier", ""), "oracle");  // auto: the sequence has labels/
+  EXPECT_EQ(summary.value("classifier", ""), "forest");  // the default, labels/ or not
   int counted = 0;
   for (const auto& [name, count] : summary["status_counts"].items()) {
     EXPECT_TRUE(name == "tracked" || name == "initialised" || name == "lost" || name == "no_hand")

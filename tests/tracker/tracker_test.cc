@@ -201,6 +201,29 @@ TEST(TrackerCreate, ForSequenceTakesTheCameraHandAndObjectColour) {
   EXPECT_TRUE(o.validate().ok());
 }
 
+// The README's program: forSequence + create, nothing else, tracks the sequence's object (it
+// once gave has_object = false and a zero object pose on every frame).
+TEST(TrackerCreate, ForSequenceAloneTracksTheObject) {
+  const GeneratedSequence& s = rotateSequence();
+  ASSERT_NE(s.info.object.shape, ObjectShape::kNone);
+  TrackerOptions o = TrackerOptions::forSequence(s.info);
+  EXPECT_EQ(o.object.shape, s.info.object.shape);
+  o.part_classifier = PartClassifierChoice::kNone;
+  auto tracker = Tracker::create(o);
+  ASSERT_TRUE(tracker.ok()) << tracker.status().toString();
+  EXPECT_FALSE((*tracker)->objectModel().empty());
+  TrackResult r;
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE((*tracker)->track(s.frames[i].view(), &r).ok());
+  EXPECT_TRUE(r.has_object);
+  EXPECT_GT(r.object.translation.norm(), 100.0);  // in front of the camera, not a zero pose
+
+  o.object.size_mm[0] = -1.0;
+  auto bad = Tracker::create(o);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("tracker.object"), std::string::npos)
+      << bad.status().message();
+}
+
 // ---- The models, the pose, reset, the classifier ----
 
 TEST(TrackerModels, SetHandModelChangesSideAndScale) {
