@@ -260,6 +260,10 @@ struct HOTRACK_EXPORT TrainingSetOptions {
   /// (MeshHand::mirrored) when it shows the other side than hand_side. Objects are still kept
   /// clear of the capsule hand: one may touch or graze the mesh by a few mm.
   std::optional<MeshHand> hand_mesh;
+  /// Share of the images drawn with hand_mesh (when set); the others get the capsule hand.
+  /// 0 to 1, default 1. Drawn from a stream of its own, so the images' poses, scenes and noise
+  /// are those of the same index without a mesh.
+  double hand_mesh_probability = 1.0;
   SynthProgressCallback progress;
 
   Status validate() const;
@@ -277,6 +281,7 @@ struct HOTRACK_EXPORT TrainingImage {
   ObjectShapeSpec object;     ///< shape kNone: no object
   RigidPose cam_from_object;  ///< meaningful when object.shape != kNone
   AnnotatedPoints points;     ///< fingertips and corners, hidden ones absent; no extra values
+  bool mesh_hand = false;     ///< drawn with TrainingSetOptions::hand_mesh (else capsules)
 };
 
 /// Generates training images one at a time. Image i depends only on (options, i), so images

@@ -27,6 +27,8 @@ struct SynthOptions {
   int count = 0;
   std::vector<std::string> distractors;  // benchmark: person, table
   double person = 0, table_objects = 0;  // training: shares of images
+  double hand_mesh_share = 1.0;           // training: share of images drawn with --hand-mesh
+  std::vector<double> hand_scale;         // training: min, max (empty: the library's default)
   std::string hand_mesh;  // a .glb, empty for the capsule hand
   std::string resolution = "320x240";  // benchmark: 320x240 or 640x480
 };
@@ -106,6 +108,11 @@ int runTraining(const SynthOptions& o) {
   options.seed = o.seed;
   options.person_probability = o.person;
   options.table_objects_probability = o.table_objects;
+  options.hand_mesh_probability = o.hand_mesh_share;
+  if (o.hand_scale.size() == 2) {
+    options.hand_scale_min = o.hand_scale[0];
+    options.hand_scale_max = o.hand_scale[1];
+  }
   hotrack::Status valid = options.validate();
   if (!valid.ok()) return fail(valid);
   Progress progress("hotrack synth", options.count);
@@ -175,6 +182,18 @@ Command addSynthCommand(CLI::App& app) {
                    "Share of images with a table that get things on it, 0 to 1 (default 0)")
       ->check(CLI::Range(0.0, 1.0));
   training->add_option("--hand-mesh", options->hand_mesh, mesh_help);
+  training
+      ->add_option("--hand-mesh-share", options->hand_mesh_share,
+                   "Share of images drawn with --hand-mesh, the rest with capsules, 0 to 1 "
+                   "(default 1)")
+      ->check(CLI::Range(0.0, 1.0));
+  training
+      ->add_option("--hand-scale", options->hand_scale,
+                   "MIN,MAX: each image's hand scale drawn in [MIN, MAX], 0.5 to 2 "
+                   "(default 0.9,1.1)")
+      ->delimiter(',')
+      ->expected(2)
+      ->check(CLI::Range(0.5, 2.0));
 
   return [options, benchmark, training] {
     if (benchmark->parsed()) return runBenchmark(*options);

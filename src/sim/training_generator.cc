@@ -24,6 +24,7 @@ namespace {
 constexpr std::uint64_t kTrainingPoseStream = 0x5452'4149'4E00'0001ull;
 constexpr std::uint64_t kTrainingNoiseStream = 0x5452'4149'4E00'0002ull;
 constexpr std::uint64_t kTrainingClutterStream = 0x5452'4149'4E00'0003ull;
+constexpr std::uint64_t kTrainingMeshStream = 0x5452'4149'4E00'0004ull;
 constexpr double kPi = 3.14159265358979323846;
 
 std::string number(double v) {
@@ -158,6 +159,9 @@ Status TrainingSetOptions::validate() const {
   if (!(object_probability >= 0 && object_probability <= 1))
     return invalidArgument("object_probability = " + number(object_probability) +
                            ": must be in [0, 1]");
+  if (!(hand_mesh_probability >= 0 && hand_mesh_probability <= 1))
+    return invalidArgument("hand_mesh_probability = " + number(hand_mesh_probability) +
+                           ": must be in [0, 1]");
   if (!(person_probability >= 0 && person_probability <= 1))
     return invalidArgument("person_probability = " + number(person_probability) +
                            ": must be in [0, 1]");
@@ -258,7 +262,12 @@ Status TrainingImageGenerator::generate(std::int64_t index, TrainingImage* out) 
 
   RenderScene scene;
   scene.hand_model = &model;
-  if (m.hand_mesh) scene.hand_mesh = &*m.hand_mesh;
+  bool mesh_hand = false;
+  if (m.hand_mesh) {
+    internal::SynthRng pick(internal::deriveSeed(o.seed, kTrainingMeshStream, std::uint64_t(index)));
+    mesh_hand = pick.bernoulli(o.hand_mesh_probability);
+    if (mesh_hand) scene.hand_mesh = &*m.hand_mesh;
+  }
   scene.draw_forearm = true;
   scene.forearm_length_mm = 450;
   scene.forearm_width_mm = 58.0 * scale;
@@ -402,6 +411,7 @@ Status TrainingImageGenerator::generate(std::int64_t index, TrainingImage* out) 
   out->viewpoint = classifyHandViewpoint(model, scene.hand_pose);
   out->from_script = from_script;
   out->hand_scale = scale;
+  out->mesh_hand = mesh_hand;
   out->hand_model = model;
   out->hand_pose = scene.hand_pose;
   out->object = scene.object;
@@ -425,7 +435,7 @@ Status writeTrainingSet(const std::string& dir, const TrainingSetOptions& option
   table.extra_columns = trainingExtraColumns();
   std::array<int, kNumHandViewpoints> per_view{};
   std::vector<int> viewpoints;
-  int scripted = 0, with_object = 0;
+  int scripted = 0, with_object = 0, with_mesh = 0;
   TrainingImage image;
   for (int i = 0; i < options.count; ++i) {
     HOTRACK_RETURN_IF_ERROR(generator->generate(i, &image));
@@ -462,6 +472,7 @@ Status writeTrainingSet(const std::string& dir, const TrainingSetOptions& option
     viewpoints.push_back(static_cast<int>(image.viewpoint));
     scripted += image.from_script ? 1 : 0;
     with_object += has_object ? 1 : 0;
+    with_mesh += image.mesh_hand ? 1 : 0;
     if (options.progress && !options.progress(SynthProgress{"training", i + 1, options.count}))
       return Status(StatusCode::kFailedPrecondition,
                     "training: stopped by the caller after " + std::to_string(i + 1) + " images");
@@ -486,6 +497,10 @@ Status writeTrainingSet(const std::string& dir, const TrainingSetOptions& option
     out << "noise" << (options.noise ? 1 : 0);
     out << "images_from_scripts" << scripted;
     out << "images_with_object" << with_object;
+    out << "person_probability" << options.person_probability;
+    out << "table_objects_probability" << options.table_objects_probability;
+    out << "hand_mesh_probability" << (options.hand_mesh ? options.hand_mesh_probability : 0.0);
+    out << "images_with_mesh_hand" << with_mesh;
     out << "viewpoint_names"
         << "[";
     for (int v = 0; v < kNumHandViewpoints; ++v)

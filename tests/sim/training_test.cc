@@ -7,8 +7,10 @@
 #include <fstream>
 #include <iterator>
 #include <opencv2/core.hpp>
+#include <cstring>
 #include <set>
 
+#include "hotrack/mesh_hand.h"
 #include "hotrack/synth.h"
 #include "sim/scripted_geometry.h"
 #include "support/test_support.h"
@@ -233,6 +235,40 @@ TEST(TrainingGenerator, DistractorsAddBackgroundAndLeaveTheHandAlone) {
   with.person_probability = 0;
   with.table_objects_probability = 2;
   EXPECT_NE(with.validate().message().find("table_objects_probability"), std::string::npos);
+}
+
+// --hand-mesh-share: about that share of the images get the mesh; the others are, byte for byte,
+// the capsule images of the same index (the choice has a random stream of its own).
+TEST(TrainingGenerator, AShareOfTheImagesGetTheMeshHand) {
+  TrainingSetOptions mixed = smallOptions(), capsules = smallOptions();
+  auto mesh = MeshHand::load(std::string(HOTRACK_TEST_SOURCE_DIR) +
+                             "/models/meshes/webxr-generic-hand/right.glb");
+  ASSERT_TRUE(mesh.ok()) << mesh.status().toString();
+  mixed.hand_mesh = *mesh;
+  mixed.hand_mesh_probability = 0.5;
+  auto a = TrainingImageGenerator::create(mixed);
+  auto b = TrainingImageGenerator::create(capsules);
+  ASSERT_TRUE(a.ok() && b.ok());
+  TrainingImage with, plain;
+  int meshes = 0;
+  for (int i = 0; i < 24; ++i) {
+    ASSERT_TRUE(a->generate(i, &with).ok());
+    ASSERT_TRUE(b->generate(i, &plain).ok());
+    EXPECT_FALSE(plain.mesh_hand);
+    const std::size_t bytes = plain.labels.size() * sizeof(std::uint16_t);
+    const bool same = with.labels == plain.labels &&
+                      std::memcmp(with.frame.depthData(), plain.frame.depthData(), bytes) == 0;
+    if (with.mesh_hand) {
+      ++meshes;
+      EXPECT_FALSE(same) << "image " << i << " says mesh but is the capsule image";
+    } else {
+      EXPECT_TRUE(same) << "image " << i << " is not the capsule image of its index";
+    }
+  }
+  EXPECT_GE(meshes, 6);
+  EXPECT_LE(meshes, 18);
+  mixed.hand_mesh_probability = 1.5;
+  EXPECT_NE(mixed.validate().message().find("hand_mesh_probability"), std::string::npos);
 }
 
 // The forearm may come toward the camera (as in Grasp1, where it does at up to 29°), but never
