@@ -18,7 +18,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 hotrack=${HOTRACK:-"${BUILD_DIR:-$root/build}/bin/hotrack"}
 out=${1:-"$root/out/accuracy"}
 frames=${FRAMES:-0}
-configs=${CONFIGS:-"full forest no-viewpoint forest-keep-plane forest-gd data-only no-semantic no-occlusion no-contact no-coverage hand-beta-0.3 no-object-turns no-temporal align-only label-only raw-eq5 gd from-truth"}
+configs=${CONFIGS:-"full forest no-viewpoint forest-keep-plane forest-gd data-only no-semantic no-occlusion no-contact no-coverage hand-beta-0.3 no-object-turns every-turn no-temporal align-only label-only raw-eq5 gd from-truth"}
 
 flags_of() {
   case "$1" in
@@ -34,6 +34,7 @@ flags_of() {
     no-coverage) echo "--weight coverage=0" ;;  # without E_d, the data-coverage term
     hand-beta-0.3) echo "--self-overlap-weight 0.3" ;;  # the hand's β as the object's (0.3)
     no-object-turns) echo "--no-object-turns" ;;  # without the object's quarter-turn check
+    every-turn) echo "--object-turn-min-difference 0" ;;  # turns also between near-equal edges
     no-temporal) echo "--no-temporal" ;;
     raw-eq5) echo "--raw-alignment" ;;  # E_a as Eq. 5 is written: mm³, β = 1
     align-only) echo "--proposals align" ;;

@@ -139,6 +139,13 @@ struct HOTRACK_EXPORT TrackerOptions {
   bool object_turns = true;
   /// The relative E_val gain a turn needs; [0, 1], default 0.05.
   double object_turn_margin = 0.05;
+  /// A quarter turn about an axis exchanges the other two; it is tried only when their edges
+  /// differ by at least this share of the longer, |a − b| / max(a, b). Below it the data
+  /// (sensor noise, leaves several mm wide) cannot tell the two faces apart and the check
+  /// turned a 63 × 75 × 48 mm box about its short axis in half of the frames. A cylinder's
+  /// turn about its own axis is a symmetry and never tried. [0, 1], default 0.2 (the
+  /// generated sequences' boxes differ by 25 % or more); 0 tries every turn but symmetries.
+  double object_turn_min_difference = 0.2;
   /// Run the two proposals on two threads (the calling one and a worker the tracker owns);
   /// default true. False runs them one after the other on the calling thread.
   bool two_threads = true;

@@ -48,6 +48,7 @@ struct TrackCliOptions {
   bool no_occlusion = false;
   bool no_contact = false;
   bool no_object_turns = false;
+  double object_turn_min_difference = -1;  // < 0: the library's default
   bool keep_plane = false;
   bool no_hand_region = false;
   bool no_temporal = false;
@@ -186,6 +187,8 @@ hotrack::Status applyFlags(const TrackCliOptions& o, hotrack::TrackerOptions* op
   if (o.no_occlusion) options->weights.occlusion = 0;
   if (o.no_contact) options->weights.contact = 0;
   if (o.no_object_turns) options->object_turns = false;
+  if (o.object_turn_min_difference >= 0)
+    options->object_turn_min_difference = o.object_turn_min_difference;
   if (o.keep_plane) options->input.plane.enabled = false;
   if (o.no_hand_region) options->input.hand_region.enabled = false;
   if (o.no_temporal) options->weights.temporal = 0;
@@ -464,6 +467,10 @@ Command addTrackCommand(CLI::App& app) {
   sub->add_flag("--no-contact", o->no_contact, "Ablation: w_c = 0");
   sub->add_flag("--no-object-turns", o->no_object_turns,
                 "Ablation: no quarter-turn check of the object after the selection");
+  sub->add_option("--object-turn-min-difference", o->object_turn_min_difference,
+                  "Quarter turns only about axes whose exchanged edges differ by at least this "
+                  "share, 0 to 1 (default 0.2; 0: every turn but symmetries)")
+      ->check(CLI::Range(0.0, 1.0));
   sub->add_flag("--no-temporal", o->no_temporal, "Ablation: w_t = 0");
   sub->add_flag("--no-hand-region", o->no_hand_region,
                 "Ablation: keep every pixel of the depth cut (torso, table, clutter) instead of "

@@ -306,8 +306,25 @@ namespace {
 constexpr double kStartTurnsAboveRad = 0.2618;
 }  // namespace
 
-Status turnObjectIfBetter(InitWorkspace& ws, double margin, const RigidPose& start,
-                          ScenePose* pose, bool* turned) {
+std::array<bool, 3> turnAxes(const ObjectShapeSpec& shape, double min_difference) {
+  std::array<bool, 3> allowed = {false, false, false};
+  const Eigen::Vector3d size = shape.size_mm;
+  double extent[3] = {size.x(), size.y(), size.z()};
+  if (shape.shape == ObjectShape::kCylinder) {
+    extent[0] = extent[1] = size.x();
+    extent[2] = size.y();
+  } else if (shape.shape != ObjectShape::kBox) {
+    return allowed;
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    const double a = extent[(axis + 1) % 3], b = extent[(axis + 2) % 3];
+    allowed[std::size_t(axis)] = std::abs(a - b) >= min_difference * std::max(a, b) && a != b;
+  }
+  return allowed;
+}
+
+Status turnObjectIfBetter(InitWorkspace& ws, double margin, double min_difference,
+                          const RigidPose& start, ScenePose* pose, bool* turned) {
   *turned = false;
   if (ws.object_model == nullptr || ws.object_model->empty() || ws.object_data == nullptr ||
       ws.object_data->empty() || ws.object_model->shape().shape == ObjectShape::kSphere) {
@@ -318,6 +335,8 @@ Status turnObjectIfBetter(InitWorkspace& ws, double margin, const RigidPose& sta
   if (!std::isfinite(best)) return Status();
   const double own = best;
   const ObjectShapeSpec& shape = ws.object_model->shape();
+  const std::array<bool, 3> allowed = turnAxes(shape, min_difference);
+  if (!allowed[0] && !allowed[1] && !allowed[2]) return Status();
   ScenePose candidate = *pose;
   RigidPose best_object = pose->object;
   const RigidPose optimised = pose->object;
@@ -333,6 +352,7 @@ Status turnObjectIfBetter(InitWorkspace& ws, double margin, const RigidPose& sta
     const Eigen::Vector3d view = from->translation.normalized();
     const double extent0 = halfExtentAlong(shape, r0, view);
     for (int axis = 0; axis < 3; ++axis) {
+      if (!allowed[std::size_t(axis)]) continue;
       for (double sign : {1.0, -1.0}) {
         const Eigen::Matrix3d r =
             r0 * Eigen::AngleAxisd(sign * 1.5707963267948966, Eigen::Vector3d::Unit(axis))

@@ -4,6 +4,7 @@
 // object on its data the same way.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "hotrack/energy.h"
@@ -46,6 +47,11 @@ Status searchObjectPose(InitWorkspace& ws, RigidPose* pose);
 Status initialiseScene(const InitOptions& options, InitWorkspace& ws,
                        const RigidPose& object_pose, ScenePose* best, double* best_val);
 
+/// Which of the object's local axes a quarter turn may be tried about: those whose other two
+/// extents differ by at least min_difference of the longer (a cylinder's x and y extents are its
+/// diameter, so its own axis never turns; a sphere has none).
+std::array<bool, 3> turnAxes(const ObjectShapeSpec& shape, double min_difference);
+
 /// Tries the object turned a quarter turn about each of its axes (both ways), its centre kept
 /// behind the visible surface; keeps the turn whose E_val (visibility at each candidate) is
 /// lowest, when it beats the pose's own by more than margin·|E_val|. A box tracked onto its
@@ -54,7 +60,9 @@ Status initialiseScene(const InitOptions& options, InitWorkspace& ws,
 /// it, from `start` (the pose the optimiser began at): an optimiser that takes long steps
 /// (L-BFGS) can walk the box from one wrong face to a pose between faces, from which no quarter
 /// turn reaches the right one.
-Status turnObjectIfBetter(InitWorkspace& ws, double margin, const RigidPose& start,
+/// Only the axes turnAxes() allows are tried.
+Status turnObjectIfBetter(InitWorkspace& ws, double margin, double min_difference,
+                          const RigidPose& start,
                           ScenePose* pose, bool* turned);
 
 /// Fills EnergyInputs' visibility from `ws.visibility` computed at `pose`.

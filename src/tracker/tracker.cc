@@ -474,7 +474,8 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
   result->object_turned = false;
   if (has_object && options.object_turns) {
     HOTRACK_RETURN_IF_ERROR(internal::turnObjectIfBetter(
-        ws, options.object_turn_margin, previous.object, &best, &result->object_turned));
+        ws, options.object_turn_margin, options.object_turn_min_difference, previous.object,
+        &best, &result->object_turned));
     if (result->object_turned) {
       // The turn lands the box on its right face but only roughly (its centre is moved along
       // the view by a guess); the chosen proposal's optimiser settles it this frame rather

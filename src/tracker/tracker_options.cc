@@ -65,6 +65,10 @@ Status TrackerOptions::validate() const {
   if (!(object_turn_margin >= 0.0 && object_turn_margin <= 1.0)) {
     return fieldError("tracker.object_turn_margin", object_turn_margin, "must be in [0, 1]");
   }
+  if (!(object_turn_min_difference >= 0.0 && object_turn_min_difference <= 1.0)) {
+    return fieldError("tracker.object_turn_min_difference", object_turn_min_difference,
+                      "must be in [0, 1]");
+  }
   if (part_classifier != PartClassifierChoice::kForest &&
       part_classifier != PartClassifierChoice::kNone) {
     return invalidArgument("tracker.part_classifier: unknown value");

@@ -4,11 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <set>
 #include <string>
 
+#include "hotrack/mesh_hand.h"
 #include "hotrack/scene.h"
 #include "support/test_support.h"
 
@@ -76,6 +78,66 @@ TEST(MeshHand, LoadsBothWebXrHands) {
           << internal::meshJointName(j);
     }
   }
+}
+
+// The LibHand hand (models/meshes/libhand/right.glb, converted by scripts/convert-libhand.py
+// from LibHand's OGRE mesh, CC-BY 3.0): the held-out hand geometry. It loads through the same
+// loader as the WebXR hands: 25 WebXR joints, WebXR's joint frames, a right hand of an adult's
+// size without its forearm.
+TEST(MeshHand, LoadsTheLibHandHand) {
+  const std::string path =
+      std::string(HOTRACK_TEST_SOURCE_DIR) + "/models/meshes/libhand/right.glb";
+  Expected<MeshHandData> mesh = internal::loadMeshHand(path);
+  ASSERT_TRUE(mesh.ok()) << mesh.status().toString();
+  // The counts scripts/convert-libhand.py reports (the skin submesh less the forearm).
+  EXPECT_EQ(mesh->positions.size(), 33540u);
+  EXPECT_EQ(mesh->normals.size(), 33540u);
+  EXPECT_EQ(mesh->triangles.size(), 65415u);
+  EXPECT_EQ(mesh->triangle_labels.size(), 65415u);
+  std::set<int> labels(mesh->triangle_labels.begin(), mesh->triangle_labels.end());
+  EXPECT_EQ(labels, (std::set<int>{2, 3, 4, 5, 6, 7}));
+  for (const auto& w : mesh->weights) ASSERT_NEAR(w[0] + w[1] + w[2] + w[3], 1.0, 1e-5);
+  // Every one of the 25 joints is in the skin (the loader errs otherwise), and all 20 that
+  // are not tips carry skin (tips have none of their own).
+  std::set<int> weighted;
+  for (std::size_t v = 0; v < mesh->joints.size(); ++v) {
+    for (std::size_t c = 0; c < 4; ++c) {
+      if (mesh->weights[v][c] > 0) weighted.insert(mesh->joints[v][c]);
+    }
+  }
+  EXPECT_EQ(weighted.size(), std::size_t(internal::kMeshHandNumJoints - 5));
+  const auto joint = [&](int j) { return mesh->bind_from_joint[std::size_t(j)].translation; };
+  // An adult's hand in millimetres: wrist to middle MCP about 98 mm, the middle finger's joints
+  // and tip 195 mm from the wrist along its bones (our default hand: 84 and 185 mm), the MCPs
+  // of the index and little fingers 58 mm apart.
+  double along_middle = 0;
+  for (int j : {11, 12, 13, 14}) along_middle += (joint(j) - joint(j == 11 ? 0 : j - 1)).norm();
+  EXPECT_GT(along_middle, 170);
+  EXPECT_LT(along_middle, 220);
+  EXPECT_NEAR((joint(11) - joint(internal::kMeshWrist)).norm(), 98, 5);
+  EXPECT_NEAR((joint(6) - joint(21)).norm(), 58, 5);
+  // The forearm is gone: no skin more than the 20 mm kept proximal of the wrist.
+  const Eigen::Vector3d distal = (joint(11) - joint(internal::kMeshWrist)).normalized();
+  double farthest_back = 0;
+  for (const Eigen::Vector3d& p : mesh->positions)
+    farthest_back = std::max(farthest_back, -(p - joint(internal::kMeshWrist)).dot(distal));
+  EXPECT_GT(farthest_back, 10);
+  EXPECT_LT(farthest_back, 25);
+  // WebXR's frames: −z along each bone toward the next joint, +y out of the back of the hand
+  // (the wrist's +y against the fingers' flexion: a flexed finger curls toward −y).
+  for (int j = 1; j < internal::kMeshHandNumJoints; ++j) {
+    if (std::string(internal::meshJointName(j)).find("-tip") != std::string::npos) continue;
+    const Eigen::Vector3d along = (joint(j + 1) - joint(j)).normalized();
+    EXPECT_GT(-mesh->bind_from_joint[std::size_t(j)].rotation.col(2).dot(along), 0.99)
+        << internal::meshJointName(j);
+  }
+  const Eigen::Vector3d back = mesh->bind_from_joint[internal::kMeshWrist].rotation.col(1);
+  EXPECT_LT((joint(14) - joint(11)).dot(back), 0);  // the bind pose's fingers are bent a little
+  EXPECT_EQ(mesh->parents[5], internal::kMeshWrist);
+  Expected<MeshHand> hand = MeshHand::load(path);
+  ASSERT_TRUE(hand.ok()) << hand.status().toString();
+  EXPECT_EQ(hand->side(), HandSide::kRight);
+  EXPECT_EQ(hand->mirrored().side(), HandSide::kLeft);
 }
 
 TEST(MeshHand, MissingFileNamesThePath) {

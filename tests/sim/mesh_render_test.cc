@@ -40,6 +40,16 @@ MeshHand loadMesh(HandSide side) {
   return *mesh;
 }
 
+// The LibHand hand (models/meshes/libhand, CC-BY 3.0): a right hand only; the left is its
+// reflection.
+MeshHand loadLibHand(HandSide side) {
+  const std::string path =
+      std::string(HOTRACK_TEST_SOURCE_DIR) + "/models/meshes/libhand/right.glb";
+  Expected<MeshHand> mesh = MeshHand::load(path);
+  EXPECT_TRUE(mesh.ok()) << mesh.status().toString();
+  return side == HandSide::kLeft ? mesh->mirrored() : *mesh;
+}
+
 struct Image {
   RgbdFrame frame;
   std::vector<std::uint8_t> labels;
@@ -101,7 +111,19 @@ cv::Mat labelImage(const Image& image, int width, int height) {
   return out;
 }
 
-TEST(MeshRender, SilhouetteLabelsAndDepthAgainstTheCapsuleHand) {
+// The mesh hand of each side, posed like the capsule hand, against it: silhouette IoU over
+// an open frontal pose and seven random ones, every label seen in the frontal one, labels
+// agreeing with depth, depths within the keypoints' range. Returns min and mean IoU per side
+// (right, left); writes two pictures to look at.
+struct SilhouetteIou {
+  double worst[2] = {1, 1};
+  double mean[2] = {0, 0};
+};
+
+SilhouetteIou silhouetteAgainstTheCapsuleHand(MeshHand (*load)(HandSide), const char* name,
+                                              const std::string& path,
+                                              const std::string& posed_path) {
+  SilhouetteIou result;
   const CameraIntrinsics camera = testCamera();
   Renderer renderer = Renderer::create(camera).value();
   std::mt19937 rng(5);
@@ -109,7 +131,8 @@ TEST(MeshRender, SilhouetteLabelsAndDepthAgainstTheCapsuleHand) {
   for (HandSide side : {HandSide::kRight, HandSide::kLeft}) {
     SCOPED_TRACE(handSideName(side));
     const HandModel model = *HandModel::defaultModel(side);
-    const MeshHand mesh = loadMesh(side);
+    const MeshHand mesh = load(side);
+    EXPECT_EQ(mesh.side(), side);
     double worst_iou = 1, sum_iou = 0;
     const int num_poses = 8;
     for (int trial = 0; trial < num_poses; ++trial) {
@@ -126,21 +149,23 @@ TEST(MeshRender, SilhouetteLabelsAndDepthAgainstTheCapsuleHand) {
 
       // Depths where the hand is: within its keypoints' depth range ± 30 mm.
       HandKinematics kin;
-      ASSERT_TRUE(model.evaluate(scene.hand_pose, &kin, false).ok());
+      EXPECT_TRUE(model.evaluate(scene.hand_pose, &kin, false).ok());
       double z_min = 1e9, z_max = -1e9;
       for (const Eigen::Vector3d& k : kin.keypoints) {
         z_min = std::min(z_min, k.z());
         z_max = std::max(z_max, k.z());
       }
       std::set<int> labels;
+      int disagreeing = 0, out_of_range = 0;
       for (std::size_t i = 0; i < meshed.labels.size(); ++i) {
         const int depth = meshed.frame.depthData()[i];
-        ASSERT_EQ(depth == 0, meshed.labels[i] == 0) << i;  // labels agree with depth
+        disagreeing += (depth == 0) != (meshed.labels[i] == 0);  // labels agree with depth
         if (depth == 0) continue;
         labels.insert(meshed.labels[i]);
-        ASSERT_GT(depth, z_min - 30) << i;
-        ASSERT_LT(depth, z_max + 30) << i;
+        out_of_range += !(depth > z_min - 30 && depth < z_max + 30);
       }
+      EXPECT_EQ(disagreeing, 0) << "pixels where labels and depth disagree, pose " << trial;
+      EXPECT_EQ(out_of_range, 0) << "pixels outside the hand's depth range, pose " << trial;
       if (trial == 0) {
         // The open hand, palm to the camera: every part is seen.
         EXPECT_EQ(labels, (std::set<int>{2, 3, 4, 5, 6, 7}));
@@ -161,24 +186,49 @@ TEST(MeshRender, SilhouetteLabelsAndDepthAgainstTheCapsuleHand) {
         }
       }
     }
-    std::printf("[ measured ] %s: mesh/capsule silhouette IoU min %.3f, mean %.3f over %d poses\n",
-                handSideName(side), worst_iou, sum_iou / num_poses, num_poses);
-    // Measured: min 0.830 / 0.844, mean 0.881 / 0.884 (right / left). The two surfaces differ
-    // by design (a real hand's webs, thenar and knuckles against capsules and a slab).
-    EXPECT_GT(worst_iou, 0.75);
-    EXPECT_GT(sum_iou / num_poses, 0.8);
+    const int s = side == HandSide::kRight ? 0 : 1;
+    result.worst[s] = worst_iou;
+    result.mean[s] = sum_iou / num_poses;
+    std::printf(
+        "[ measured ] %s %s: mesh/capsule silhouette IoU min %.3f, mean %.3f over %d poses\n",
+        name, handSideName(side), worst_iou, sum_iou / num_poses, num_poses);
   }
   cv::Mat picture;
   cv::vconcat(rows, picture);
-  const std::string path = "/tmp/hotrack_mesh_hand.png";
   EXPECT_TRUE(cv::imwrite(path, picture));
   cv::vconcat(posed, picture);
-  const std::string posed_path = "/tmp/hotrack_mesh_hand_poses.png";
   EXPECT_TRUE(cv::imwrite(posed_path, picture));
   std::printf(
-      "[ picture  ] %s (open hands), %s (random poses): capsule hand, mesh hand, mesh "
+      "[ picture  ] %s (open hands), %s (random poses): capsule hand, %s mesh hand, mesh "
       "labels; right then left\n",
-      path.c_str(), posed_path.c_str());
+      path.c_str(), posed_path.c_str(), name);
+  return result;
+}
+
+TEST(MeshRender, SilhouetteLabelsAndDepthAgainstTheCapsuleHand) {
+  const SilhouetteIou iou = silhouetteAgainstTheCapsuleHand(
+      loadMesh, "WebXR", "/tmp/hotrack_mesh_hand.png", "/tmp/hotrack_mesh_hand_poses.png");
+  for (int s = 0; s < 2; ++s) {
+    SCOPED_TRACE(s == 0 ? "right" : "left");
+    // Measured: min 0.830 / 0.844, mean 0.881 / 0.884 (right / left). The two surfaces differ
+    // by design (a real hand's webs, thenar and knuckles against capsules and a slab).
+    EXPECT_GT(iou.worst[s], 0.75);
+    EXPECT_GT(iou.mean[s], 0.8);
+  }
+}
+
+// The held-out hand geometry: the LibHand mesh (right.glb, and its reflection for the left
+// hand) overlaps the capsule hand about as well as the WebXR hand does.
+TEST(MeshRender, LibHandSilhouetteLabelsAndDepthAgainstTheCapsuleHand) {
+  const SilhouetteIou iou =
+      silhouetteAgainstTheCapsuleHand(loadLibHand, "LibHand", "/tmp/hotrack_libhand.png",
+                                      "/tmp/hotrack_libhand_poses.png");
+  for (int s = 0; s < 2; ++s) {
+    SCOPED_TRACE(s == 0 ? "right" : "left");
+    // Measured: MEASURED_LIBHAND.
+    EXPECT_GT(iou.worst[s], 0.75);
+    EXPECT_GT(iou.mean[s], 0.8);
+  }
 }
 
 TEST(MeshRender, ForearmStaysAPrimitiveAndNearerSurfacesWin) {
