@@ -9,18 +9,21 @@ A one-time conversion; the .glb is committed. The steps (models/meshes/libhand/R
     /usr/bin/python3 scripts/convert-libhand.py /tmp/libhand/hand.mesh.xml \\
         /path/to/libhand/hand.skeleton.xml models/meshes/libhand/right.glb
 
-Needs python3 and numpy (Debian: python3-numpy).
+Needs python3 and numpy (Debian: python3-numpy). The output is the same byte for byte on
+every run.
 
 What it does:
   * keeps the "skin" submesh (the "blackness" submesh is the cap of the forearm's cut end) and
     drops the forearm: every triangle with a vertex more than --forearm-mm proximal of the wrist
     joint (along the forearm bone) goes, and the vertices nothing uses any more;
-  * maps the 22 LibHand bones onto the 25 WebXR hand joints (the table BONE_TO_JOINT below) and
-    sums each vertex's weights per joint, keeps the four largest, renormalises them;
-  * places the joints: LibHand's bone heads, except the finger metacarpals (LibHand's four
-    helper bones fan out from one point near the knuckles; WebXR's metacarpal joints are near
-    the carpometacarpal joints): a third of the way from the wrist to the finger's MCP joint;
-    and the tips (no LibHand bone): on the distal bone's axis, at its farthest skin vertex;
+  * maps the 22 LibHand bones onto the 25 WebXR hand joints (the table BONE_TO_JOINT below;
+    the four helper bones, which LibHand never poses, go to the wrist with the palm),
+    sums each vertex's weights per joint, keeps the four largest and renormalises them (OGRE
+    too blends at most four bones per vertex and normalises their weights);
+  * places the joints at LibHand's bone heads, except two kinds that have no LibHand bone:
+    the finger metacarpals (WebXR's joints sit near the carpometacarpal joints): a third of
+    the way from the wrist to the finger's MCP joint; the tips: on the distal bone's axis at
+    the farthest skin vertex that bone moves (with at least half its weight);
   * gives every joint WebXR's frame convention: -z along the bone toward the next joint, +y out
     of the back of the hand (the nail side of a phalanx; the palm's back for the wrist and
     finger metacarpals);
@@ -62,14 +65,17 @@ HELPER = {"pinky-finger": "Bone", "ring-finger": "Bone.001", "middle-finger": "B
           "index-finger": "Bone.003"}
 
 # LibHand bone -> WebXR joint whose skin weights it becomes. root and carpals lie proximal of
-# the wrist (the forearm), metacarpals is the palm: all three are the wrist.
+# the wrist (the forearm), metacarpals is the palm: all three are the wrist. The helper bones
+# are never posed by LibHand (scene_spec.yml's bone map leaves them out): their skin moves
+# rigidly with metacarpals, so it is the wrist's too, and the WebXR finger metacarpal joints
+# carry no skin: LibHand's palm is one rigid bone.
 BONE_TO_JOINT = {"root": "wrist", "carpals": "wrist", "metacarpals": "wrist",
                  "finger5joint1": "thumb-metacarpal", "finger5joint2": "thumb-phalanx-proximal",
                  "finger5joint3": "thumb-phalanx-distal"}
 for _finger, _n in FINGERS.items():
     if _finger == "thumb":
         continue
-    BONE_TO_JOINT[HELPER[_finger]] = _finger + "-metacarpal"
+    BONE_TO_JOINT[HELPER[_finger]] = "wrist"
     BONE_TO_JOINT["finger%djoint1" % _n] = _finger + "-phalanx-proximal"
     BONE_TO_JOINT["finger%djoint2" % _n] = _finger + "-phalanx-intermediate"
     BONE_TO_JOINT["finger%djoint3" % _n] = _finger + "-phalanx-distal"
@@ -151,13 +157,12 @@ def main():
     ap.add_argument("out_glb")
     ap.add_argument("--metres-per-unit", type=float, default=0.05,
                     help="LibHand's length unit in metres (default 0.05)")
-    ap.add_argument("--forearm-mm", type=float, default=20.0,
+    ap.add_argument("--forearm-mm", type=float, default=10.0,
                     help="keep the forearm's skin this far proximal of the wrist joint")
     args = ap.parse_args()
 
     bones, ids = read_skeleton(args.skeleton_xml)
     positions, normals, submeshes, bone_weights = read_mesh(args.mesh_xml, ids)
-    name_of_id = {i: n for n, i in ids.items()}
     if set(BONE_TO_JOINT) != set(ids):
         sys.exit("the skeleton's bones are not LibHand's: %s" % sorted(ids))
 
@@ -270,8 +275,18 @@ def main():
     write_glb(args.out_glb, p_out, n_out, j_out, w_out, faces, joint_out, frame_out)
 
     # --- what came out, for the README ---
-    dominant = joint_weights[used].argmax(1)
-    tri_dominant = np.array([np.bincount(np.repeat(np.arange(25), 1), minlength=25)]) if False else None
+    written = np.zeros((len(used), 25))
+    for c in range(4):
+        np.add.at(written, (np.arange(len(used)), j_out[:, c]), w_out[:, c])
+    dominant = written.argmax(1)
+    # The loader's part labels (src/sim/mesh_hand.cc): the joint with the largest weight summed
+    # over a triangle's vertices; wrist and finger metacarpals are palm, thumb-metacarpal thumb.
+    part = ["palm"] + ["thumb"] * 4 + [
+        p for f in ("index", "middle", "ring", "little") for p in ["palm"] + [f] * 4]
+    tri_joint = written[faces].sum(1).argmax(1)
+    shares = {}
+    for j in tri_joint:
+        shares[part[j]] = shares.get(part[j], 0) + 1
     lengths_mm = {
         "hand (wrist to middle tip, along the bones)": 1000 * sum(
             np.linalg.norm(joint_out[b] - joint_out[a]) for a, b in
@@ -284,10 +299,14 @@ def main():
         int((~keep).sum())))
     for k, v in lengths_mm.items():
         print("  %s: %.1f mm" % (k, v))
+    print("  triangles per part label: " + ", ".join(
+        "%s %d" % (k, shares.get(k, 0))
+        for k in ("palm", "thumb", "index", "middle", "ring", "little")))
+    print("  of them dominated by thumb-metacarpal (the thenar eminence, label thumb): %d" %
+          int((tri_joint == J["thumb-metacarpal"]).sum()))
     for j in range(25):
         print("  %-36s %s mm, vertices dominated: %d" % (
             JOINT_NAMES[j], np.round(joint_out[j] * 1000, 1), int((dominant == j).sum())))
-    del tri_dominant, name_of_id
 
 
 def quaternion(r):

@@ -90,22 +90,23 @@ TEST(MeshHand, LoadsTheLibHandHand) {
   Expected<MeshHandData> mesh = internal::loadMeshHand(path);
   ASSERT_TRUE(mesh.ok()) << mesh.status().toString();
   // The counts scripts/convert-libhand.py reports (the skin submesh less the forearm).
-  EXPECT_EQ(mesh->positions.size(), 33540u);
-  EXPECT_EQ(mesh->normals.size(), 33540u);
-  EXPECT_EQ(mesh->triangles.size(), 65415u);
-  EXPECT_EQ(mesh->triangle_labels.size(), 65415u);
+  EXPECT_EQ(mesh->positions.size(), 32358u);
+  EXPECT_EQ(mesh->normals.size(), 32358u);
+  EXPECT_EQ(mesh->triangles.size(), 63090u);
+  EXPECT_EQ(mesh->triangle_labels.size(), 63090u);
   std::set<int> labels(mesh->triangle_labels.begin(), mesh->triangle_labels.end());
   EXPECT_EQ(labels, (std::set<int>{2, 3, 4, 5, 6, 7}));
   for (const auto& w : mesh->weights) ASSERT_NEAR(w[0] + w[1] + w[2] + w[3], 1.0, 1e-5);
-  // Every one of the 25 joints is in the skin (the loader errs otherwise), and all 20 that
-  // are not tips carry skin (tips have none of their own).
+  // Every one of the 25 joints is in the skin (the loader errs otherwise); the 16 from the
+  // wrist out carry skin. Tips have none of their own, and LibHand's palm is one rigid bone:
+  // the finger metacarpals carry none either.
   std::set<int> weighted;
   for (std::size_t v = 0; v < mesh->joints.size(); ++v) {
     for (std::size_t c = 0; c < 4; ++c) {
       if (mesh->weights[v][c] > 0) weighted.insert(mesh->joints[v][c]);
     }
   }
-  EXPECT_EQ(weighted.size(), std::size_t(internal::kMeshHandNumJoints - 5));
+  EXPECT_EQ(weighted, (std::set<int>{0, 1, 2, 3, 6, 7, 8, 11, 12, 13, 16, 17, 18, 21, 22, 23}));
   const auto joint = [&](int j) { return mesh->bind_from_joint[std::size_t(j)].translation; };
   // An adult's hand in millimetres: wrist to middle MCP about 98 mm, the middle finger's joints
   // and tip 195 mm from the wrist along its bones (our default hand: 84 and 185 mm), the MCPs
@@ -116,13 +117,13 @@ TEST(MeshHand, LoadsTheLibHandHand) {
   EXPECT_LT(along_middle, 220);
   EXPECT_NEAR((joint(11) - joint(internal::kMeshWrist)).norm(), 98, 5);
   EXPECT_NEAR((joint(6) - joint(21)).norm(), 58, 5);
-  // The forearm is gone: no skin more than the 20 mm kept proximal of the wrist.
+  // The forearm is gone: no skin farther than the 10 mm kept proximal of the wrist.
   const Eigen::Vector3d distal = (joint(11) - joint(internal::kMeshWrist)).normalized();
   double farthest_back = 0;
   for (const Eigen::Vector3d& p : mesh->positions)
     farthest_back = std::max(farthest_back, -(p - joint(internal::kMeshWrist)).dot(distal));
-  EXPECT_GT(farthest_back, 10);
-  EXPECT_LT(farthest_back, 25);
+  EXPECT_GT(farthest_back, 5);
+  EXPECT_LT(farthest_back, 15);
   // WebXR's frames: −z along each bone toward the next joint, +y out of the back of the hand
   // (the wrist's +y against the fingers' flexion: a flexed finger curls toward −y).
   for (int j = 1; j < internal::kMeshHandNumJoints; ++j) {

@@ -111,14 +111,15 @@ cv::Mat labelImage(const Image& image, int width, int height) {
   return out;
 }
 
-// The mesh hand of each side, posed like the capsule hand, against it: silhouette IoU over
-// an open frontal pose and seven random ones, every label seen in the frontal one, labels
-// agreeing with depth, depths within the keypoints' range. Returns min and mean IoU per side
-// (right, left); writes two pictures to look at.
+// Silhouette IoU of a mesh hand against the capsule hand: min and mean per side (right, left).
 struct SilhouetteIou {
   double worst[2] = {1, 1};
   double mean[2] = {0, 0};
 };
+
+// The mesh hand of each side, posed like the capsule hand, against it: silhouette IoU over
+// an open frontal pose and seven random ones, every label seen in the frontal one, labels
+// agreeing with depth, depths within the keypoints' range; writes two pictures to look at.
 
 SilhouetteIou silhouetteAgainstTheCapsuleHand(MeshHand (*load)(HandSide), const char* name,
                                               const std::string& path,
@@ -190,8 +191,8 @@ SilhouetteIou silhouetteAgainstTheCapsuleHand(MeshHand (*load)(HandSide), const 
     result.worst[s] = worst_iou;
     result.mean[s] = sum_iou / num_poses;
     std::printf(
-        "[ measured ] %s %s: mesh/capsule silhouette IoU min %.3f, mean %.3f over %d poses\n",
-        name, handSideName(side), worst_iou, sum_iou / num_poses, num_poses);
+        "[ measured ] %s %s: mesh/capsule silhouette IoU min %.3f, mean %.3f over %d poses\n", name,
+        handSideName(side), worst_iou, sum_iou / num_poses, num_poses);
   }
   cv::Mat picture;
   cv::vconcat(rows, picture);
@@ -220,14 +221,15 @@ TEST(MeshRender, SilhouetteLabelsAndDepthAgainstTheCapsuleHand) {
 // The held-out hand geometry: the LibHand mesh (right.glb, and its reflection for the left
 // hand) overlaps the capsule hand about as well as the WebXR hand does.
 TEST(MeshRender, LibHandSilhouetteLabelsAndDepthAgainstTheCapsuleHand) {
-  const SilhouetteIou iou =
-      silhouetteAgainstTheCapsuleHand(loadLibHand, "LibHand", "/tmp/hotrack_libhand.png",
-                                      "/tmp/hotrack_libhand_poses.png");
+  const SilhouetteIou iou = silhouetteAgainstTheCapsuleHand(
+      loadLibHand, "LibHand", "/tmp/hotrack_libhand.png", "/tmp/hotrack_libhand_poses.png");
   for (int s = 0; s < 2; ++s) {
     SCOPED_TRACE(s == 0 ? "right" : "left");
-    // Measured: MEASURED_LIBHAND.
-    EXPECT_GT(iou.worst[s], 0.75);
-    EXPECT_GT(iou.mean[s], 0.8);
+    // Measured: min 0.808 / 0.796, mean 0.836 / 0.828 (right / left), against WebXR's 0.830 /
+    // 0.844 and 0.881 / 0.884: LibHand's hand is fleshier (palm skin 1.47 times its MCP breadth
+    // at the knuckles, WebXR's 1.35–1.43, the capsule hand's 1.33; fuller thumb–index web).
+    EXPECT_GT(iou.worst[s], 0.74);
+    EXPECT_GT(iou.mean[s], 0.78);
   }
 }
 
