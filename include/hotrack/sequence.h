@@ -27,6 +27,9 @@ struct HOTRACK_EXPORT SequenceInfo {
   CameraIntrinsics camera;      ///< depth (and registered colour) intrinsics
   HandSide hand_side = HandSide::kRight;
   double hand_scale = 1.0;      ///< hand size relative to the default model; > 0, optional key
+  /// Whether sequence.yaml gives hand.scale (read), or is to (write: also when hand_scale is
+  /// not 1). Without it the tracker estimates the scale (TrackerOptions::estimate_hand_scale).
+  bool has_hand_scale = false;
   ObjectShapeSpec object;       ///< shape none when the sequence names no object
   bool has_hsv = false;         ///< whether object.hsv_low / hsv_high were given
   std::array<int, 3> hsv_low{{0, 0, 0}};     ///< OpenCV HSV: H 0–179, S and V 0–255

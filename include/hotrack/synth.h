@@ -135,6 +135,9 @@ struct HOTRACK_EXPORT BenchmarkOptions {
   /// With distractor_table: one of the things has the object's colour (a look-alike that only
   /// its distance from the hand tells apart). Default off.
   bool distractor_lookalike = false;
+  /// The hand's scale in every sequence; 0 (default): each script's own (0.94–1.08), else 0.5
+  /// to 2 (BenchmarkScript::create(kind, hand_scale)).
+  double hand_scale = 0.0;
   /// Set: the hand is drawn as this skinned mesh (hotrack/mesh_hand.h) instead of the capsule
   /// hand, posed by the same script, so the ground truth is the same; mirrored
   /// (MeshHand::mirrored) for a script whose hand is of the other side. Contacts were scripted
@@ -158,6 +161,9 @@ class HOTRACK_EXPORT BenchmarkScript {
  public:
   /// Builds the script (plans its grasps against its hand; a few milliseconds).
   static Expected<BenchmarkScript> create(BenchmarkSequence kind);
+  /// The same with the hand drawn at `hand_scale` (0.5 to 2) instead of the script's own
+  /// (0.94–1.08); its bones are perturbed alike and its grasps planned for its size.
+  static Expected<BenchmarkScript> create(BenchmarkSequence kind, double hand_scale);
   BenchmarkScript(const BenchmarkScript&);
   BenchmarkScript& operator=(const BenchmarkScript&);
   BenchmarkScript(BenchmarkScript&&) noexcept;

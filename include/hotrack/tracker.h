@@ -165,6 +165,18 @@ struct HOTRACK_EXPORT TrackerOptions {
   /// (default) tracks the hand alone; setObjectModel() replaces it later. Sizes in mm, each
   /// positive and at most 10^6 mm (create() names "tracker.object.size_mm[i]" otherwise).
   ObjectShapeSpec object;
+  /// Estimate the hand's size from the data (issue 19 §5), starting at hand_scale: each tracked
+  /// frame with confidence >= hand_scale_min_confidence measures the scale from the hand data's
+  /// extent along the hand's axis against the posed model's visible extent (at most
+  /// hand_scale_step from the current scale); the model takes the upper quartile of the
+  /// measures so far, and is frozen after 30 measures. TrackResult::hand_scale reports it.
+  /// Costs about 0.1 ms on a measured frame. Default false; forSequence turns it on when
+  /// sequence.yaml gives no hand.scale.
+  bool estimate_hand_scale = false;
+  /// The most a frame moves the estimate, relative; (0, 0.2], default 0.05.
+  double hand_scale_step = 0.05;
+  /// The least confidence of a frame the estimate measures; [0, 1], default 0.5.
+  double hand_scale_min_confidence = 0.5;
   /// The defaults for a recorded sequence: its camera, hand side and scale, its object (shape and
   /// size from sequence.yaml), and the object's colour range when sequence.yaml gives one.
   static TrackerOptions forSequence(const SequenceInfo& info);
@@ -227,6 +239,10 @@ struct HOTRACK_EXPORT TrackResult {
   int touches = 0;  ///< size of the contact set T used
   /// The object's quarter-turn check (TrackerOptions::object_turns) turned it this frame.
   bool object_turned = false;
+  /// The hand model's scale after this frame (TrackerOptions::estimate_hand_scale moves it),
+  /// and whether the estimate has settled (always true when the scale is not estimated).
+  double hand_scale = 1.0;
+  bool hand_scale_frozen = true;
   StageTimes ms;
 };
 

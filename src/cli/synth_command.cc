@@ -27,7 +27,8 @@ struct SynthOptions {
   int count = 0;
   std::vector<std::string> distractors;  // benchmark: person, table
   double person = 0, table_objects = 0;  // training: shares of images
-  double hand_mesh_share = 1.0;           // training: share of images drawn with --hand-mesh
+  double hand_mesh_share = 1.0;
+  double benchmark_hand_scale = 0.0;      // benchmark: 0 = each script's own           // training: share of images drawn with --hand-mesh
   std::vector<double> hand_scale;         // training: min, max (empty: the library's default)
   std::string hand_mesh;  // a .glb, empty for the capsule hand
   std::string resolution = "320x240";  // benchmark: 320x240 or 640x480
@@ -54,6 +55,7 @@ int runBenchmark(const SynthOptions& o) {
   options.frames = o.frames;
   options.seed = o.seed;
   options.noise = o.noise == "on";
+  options.hand_scale = o.benchmark_hand_scale;
   for (const std::string& d : o.distractors) {
     if (d == "person") options.distractor_person = true;
     if (d == "table") options.distractor_table = true;
@@ -161,6 +163,11 @@ Command addSynthCommand(CLI::App& app) {
       "Draw the hand as this skinned glTF mesh (.glb with a WebXR hand skin, e.g. "
       "models/meshes/webxr-generic-hand/right.glb) instead of the capsule hand";
   benchmark->add_option("--hand-mesh", options->hand_mesh, mesh_help);
+  benchmark
+      ->add_option("--hand-scale", options->benchmark_hand_scale,
+                   "The hand's scale in every sequence, 0.5 to 2 (default: each script's own, "
+                   "0.94-1.08)")
+      ->check(CLI::Range(0.5, 2.0));
   benchmark
       ->add_option("--resolution", options->resolution,
                    "320x240 (default) or 640x480: the same field of view at twice the pixels")

@@ -2,6 +2,7 @@
 // writes tracked.csv, overlay pictures (and optionally a video) and summary.json.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -49,6 +50,7 @@ struct TrackCliOptions {
   bool no_contact = false;
   bool no_object_turns = false;
   double object_turn_min_difference = -1;  // < 0: the library's default
+  std::string hand_scale;                  // empty: sequence.yaml's, estimated when absent
   bool keep_plane = false;
   bool no_hand_region = false;
   bool no_temporal = false;
@@ -187,6 +189,18 @@ hotrack::Status applyFlags(const TrackCliOptions& o, hotrack::TrackerOptions* op
   if (o.no_occlusion) options->weights.occlusion = 0;
   if (o.no_contact) options->weights.contact = 0;
   if (o.no_object_turns) options->object_turns = false;
+  if (o.hand_scale == "auto") {
+    options->estimate_hand_scale = true;
+  } else if (!o.hand_scale.empty()) {
+    char* end = nullptr;
+    const double scale = std::strtod(o.hand_scale.c_str(), &end);
+    if (end == o.hand_scale.c_str() || *end != '\0' || !(scale >= 0.3 && scale <= 3.0)) {
+      return hotrack::invalidArgument("--hand-scale " + o.hand_scale +
+                                      ": must be auto or a number in [0.3, 3]");
+    }
+    options->hand_scale = scale;
+    options->estimate_hand_scale = false;
+  }
   if (o.object_turn_min_difference >= 0)
     options->object_turn_min_difference = o.object_turn_min_difference;
   if (o.keep_plane) options->input.plane.enabled = false;
@@ -286,6 +300,7 @@ int run(const TrackCliOptions& o) {
   std::vector<std::vector<double>> stage_ms(std::size(kStageNames));
   std::map<std::string, int> status_counts;
   int tracked_frames = 0;
+  std::int64_t scale_frozen_frame = -1;
   hotrack::HandKinematics kinematics;
   for (std::int64_t i = 0; i < total; ++i) {
     status = (*source)->next(&frame);
@@ -298,6 +313,7 @@ int run(const TrackCliOptions& o) {
     status = (*tracker)->track(frame.view(), &result);
     if (!status.ok()) return fail(status.withContext("frame " + std::to_string(i)));
     const char* status_name = hotrack::trackStatusName(result.status);
+    if (scale_frozen_frame < 0 && result.hand_scale_frozen) scale_frozen_frame = i;
     ++status_counts[status_name];
     const bool tracked = result.status == hotrack::TrackStatus::kTracked ||
                          result.status == hotrack::TrackStatus::kInitialised ||
@@ -405,6 +421,12 @@ int run(const TrackCliOptions& o) {
   summary["stage_median_ms"] = stages;
   summary["status_counts"] = status_counts;
   summary["classifier"] = classifier_name;
+  // The hand's scale the tracker ended with; estimated (issue 19 §5) when sequence.yaml gives
+  // none or --hand-scale auto; the frame from which it stayed fixed (null: never settled).
+  summary["hand_scale"] = (*tracker)->handModel().scale();
+  summary["hand_scale_estimated"] = options.estimate_hand_scale;
+  summary["hand_scale_frozen_frame"] =
+      scale_frozen_frame >= 0 ? nlohmann::json(scale_frozen_frame) : nlohmann::json(nullptr);
   summary["proposals"] = o.proposals;
   summary["optimizer"] = o.optimizer;
   summary["iterations"] = o.iterations;
@@ -467,6 +489,9 @@ Command addTrackCommand(CLI::App& app) {
   sub->add_flag("--no-contact", o->no_contact, "Ablation: w_c = 0");
   sub->add_flag("--no-object-turns", o->no_object_turns,
                 "Ablation: no quarter-turn check of the object after the selection");
+  sub->add_option("--hand-scale", o->hand_scale,
+                  "The hand's scale: a number in [0.3, 3], or auto to estimate it from the data "
+                  "(default: sequence.yaml's hand.scale, estimated when it gives none)");
   sub->add_option("--object-turn-min-difference", o->object_turn_min_difference,
                   "Quarter turns only about axes whose exchanged edges differ by at least this "
                   "share, 0 to 1 (default 0.2; 0: every turn but symmetries)")

@@ -76,6 +76,7 @@ Status readInfo(const cv::FileStorage& storage, const YamlReader& yaml, Sequence
   info->hand_side = *side;
   HOTRACK_RETURN_IF_ERROR(yaml.child(hand, "scale", "hand.scale", false, &n));
   if (!n.isNone()) HOTRACK_RETURN_IF_ERROR(yaml.real(n, "hand.scale", &info->hand_scale));
+  info->has_hand_scale = !n.isNone();
 
   cv::FileNode object;
   HOTRACK_RETURN_IF_ERROR(yaml.child(root, "object", "object", false, &object));
@@ -193,8 +194,9 @@ Status writeSequenceInfo(const std::string& dir, const SequenceInfo& info) {
     out << "fx" << info.camera.fx << "fy" << info.camera.fy;
     out << "cx" << info.camera.cx << "cy" << info.camera.cy;
     out << "}";
-    out << "hand" << "{" << "side" << handSideName(info.hand_side) << "scale" << info.hand_scale
-        << "}";
+    out << "hand" << "{" << "side" << handSideName(info.hand_side);
+    if (info.has_hand_scale || info.hand_scale != 1.0) out << "scale" << info.hand_scale;
+    out << "}";
     if (info.object.shape != ObjectShape::kNone || info.has_hsv) {
       out << "object" << "{";
       if (info.object.shape != ObjectShape::kNone) {

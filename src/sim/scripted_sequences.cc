@@ -558,10 +558,17 @@ CameraIntrinsics defaultSynthCamera() {
 }
 
 Expected<BenchmarkScript> BenchmarkScript::create(BenchmarkSequence kind) {
+  return create(kind, handVariation(kind).scale);
+}
+
+Expected<BenchmarkScript> BenchmarkScript::create(BenchmarkSequence kind, double hand_scale) {
+  if (!(hand_scale >= 0.5 && hand_scale <= 2.0))
+    return invalidArgument("hand_scale = " + std::to_string(hand_scale) + ": must be in [0.5, 2]");
   auto impl = std::make_shared<BenchmarkScript::Impl>();
   impl->kind = kind;
   impl->mirror = isLeft(kind);
-  const HandVariation variation = handVariation(kind);
+  HandVariation variation = handVariation(kind);
+  variation.scale = hand_scale;
   internal::SynthRng rng(internal::deriveSeed(0x48414E44u, 1, variation.seed));
   HandModelSpec spec =
       internal::perturbedHandSpec(HandSide::kRight, variation.scale, 0.03, 0.05, &rng);
@@ -643,6 +650,7 @@ SequenceInfo BenchmarkScript::sequenceInfo(const BenchmarkOptions& options) cons
   info.camera = options.camera;
   info.hand_side = impl_->model.side();
   info.hand_scale = impl_->model.scale();
+  info.has_hand_scale = true;
   info.object = impl_->object;
   info.has_hsv = true;
   internal::hsvRangeOfColor(impl_->object_bgr, &info.hsv_low, &info.hsv_high);

@@ -33,6 +33,9 @@ Status BenchmarkOptions::validate() const {
                            ": must be 0 (the script's length) or 1 to 100000");
   if (!std::isfinite(fps) || fps < 1 || fps > 240)
     return invalidArgument("fps = " + number(fps) + ": must be in [1, 240]");
+  if (!(hand_scale == 0.0 || (hand_scale >= 0.5 && hand_scale <= 2.0)))
+    return invalidArgument("hand_scale = " + number(hand_scale) +
+                           ": must be 0 (the script's own) or in [0.5, 2]");
   HOTRACK_RETURN_IF_ERROR(camera.validate());
   if (noise) {
     const Status s = noise_options.validate();
@@ -84,7 +87,8 @@ Expected<AnnotatedPoints> benchmarkGroundTruthRow(
 Status writeBenchmarkSequence(BenchmarkSequence kind, const std::string& dir,
                               const BenchmarkOptions& options) {
   HOTRACK_RETURN_IF_ERROR(options.validate());
-  auto script = BenchmarkScript::create(kind);
+  auto script = options.hand_scale > 0 ? BenchmarkScript::create(kind, options.hand_scale)
+                                       : BenchmarkScript::create(kind);
   if (!script) return script.status();
   const std::string name = benchmarkSequenceName(kind);
   const SequenceInfo info = script->sequenceInfo(options);

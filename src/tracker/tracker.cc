@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "tracker/initialise.h"
+#include "tracker/scale_estimate.h"
 #include "tracker/proposal_worker.h"
 #include "tracker/silhouette.h"
 
@@ -29,6 +30,11 @@ constexpr int kCandidateRetries = 2;
 // A frame-alone candidate is hand-like when the classifier's most likely class is a hand part
 // on at least this share of its kept pixels (a hand with its stretch of forearm: 0.6–0.9).
 constexpr double kMinHandShare = 0.5;
+// The hand-size measure (measureScale): frames whose wrist-to-fingers axis is within about 37°
+// of the view are skipped; data leaves count when within 2.5 σ + this of a model Gaussian.
+constexpr double kScaleMaxAxisView = 0.8;
+constexpr double kScaleNearMm = 10.0;
+constexpr double kScaleMinVisibility = 0.5;
 
 // The share of the kept hand-depth pixels of `roi` whose most likely class is a hand part.
 double handShare(const float* hand_depth_mm, const PartHistogramView& h, const PixelRect& roi) {
@@ -107,6 +113,8 @@ struct Tracker::Impl {
   std::unique_ptr<internal::ProposalWorker> worker;
   std::function<void()> worker_job;
 
+  internal::HandScaleEstimate scale_estimate;
+
   bool initialised = false;
   bool object_initialised = false;
   int poor_frames = 0;
@@ -121,6 +129,7 @@ struct Tracker::Impl {
   void useTouches(TrackResult* result);
   void fillEnergies(Proposal& p);
   void fillResult(const ScenePose& pose, TrackResult* result);
+  Status measureScale(const ScenePose& best);
 };
 
 Status Tracker::Impl::build() {
@@ -282,6 +291,70 @@ void Tracker::Impl::fillResult(const ScenePose& pose, TrackResult* result) {
   result->object = pose.object;
   result->corners = {};
   if (result->has_object) result->corners = object_model.cornersInCamera(pose.object);
+}
+
+// One frame's measure of the hand's size: the hand data's extent along the hand's own axis
+// (wrist to fingers) against the posed model's (its visible Gaussians' centres ± σ), times the
+// model's scale. Curled fingers shorten both alike; what hides part of the hand shortens the
+// data only, which the estimate's upper quantile allows for. Both ends are taken from the data
+// because a fit of a hand of the wrong size slides along its axis: its wrist or palm centre is
+// no fixed point. The energies were no guide: E_val and both objectives fall with the hand's
+// size (dev sequences, seed 31: estimates 0.5–0.95 for true 0.94–1.08). Frames whose fingers
+// point along the view are skipped. At most hand_scale_step from the scale a frame.
+Status Tracker::Impl::measureScale(const ScenePose& best) {
+  HOTRACK_RETURN_IF_ERROR(hand_model.evaluate(best.hand, &kinematics, false));
+  const Eigen::Vector3d axis = best.hand.rotation.col(1);
+  const Eigen::Vector3d view = kinematics.keypoints[0].normalized();
+  if (std::abs(axis.dot(view)) > kScaleMaxAxisView) return Status();
+  // The model's extent over its visible Gaussians only (f_i of this frame's visibility pass):
+  // fingertips behind the object have no data to reach.
+  double model_low = 1e300, model_high = -1e300;
+  const float* visible = visibility.visibility().data();
+  for (int g = 0; g < kHandNumGaussians; ++g) {
+    if (visible[g] < kScaleMinVisibility) continue;
+    const IsotropicGaussian& m = kinematics.gaussians[std::size_t(g)];
+    model_low = std::min(model_low, m.mean.dot(axis) - m.sigma);
+    model_high = std::max(model_high, m.mean.dot(axis) + m.sigma);
+  }
+  // The data's extent: the third farthest leaf near the model at each end (a stray leaf or two
+  // aside).
+  const DataMixture& data = input.handMixture();
+  std::array<double, 3> high = {-1e300, -1e300, -1e300}, low = {-1e300, -1e300, -1e300};
+  for (int i = 0; i < data.size(); ++i) {
+    const Eigen::Vector3d p(data.x()[i], data.y()[i], data.z()[i]);
+    bool near = false;
+    for (const IsotropicGaussian& g : kinematics.gaussians) {
+      const double reach = 2.5 * g.sigma + kScaleNearMm;
+      if ((p - g.mean).squaredNorm() <= reach * reach) {
+        near = true;
+        break;
+      }
+    }
+    if (!near) continue;
+    const double y = p.dot(axis);
+    if (y > high[0]) {
+      high[0] = y;
+      std::sort(high.begin(), high.end());
+    }
+    if (-y > low[0]) {
+      low[0] = -y;
+      std::sort(low.begin(), low.end());
+    }
+  }
+  const double data_length = high[0] + low[0], model_length = model_high - model_low;
+  if (!(data_length > 20.0) || !(model_length > 20.0)) return Status();
+  const double s0 = hand_model.scale(), step = options.hand_scale_step;
+  const double measured = std::clamp(s0 * data_length / model_length,
+                                     s0 * (1 - step), s0 * (1 + step));
+  const double next = std::clamp(scale_estimate.add(measured), 0.3, 3.0);
+  if (std::abs(next - s0) > 1e-6 * s0) {
+    HandModelSpec spec = hand_model.spec();
+    spec.scale = next;
+    auto model = HandModel::create(spec);
+    HOTRACK_RETURN_IF_ERROR(model.status());
+    hand_model = std::move(model).value();
+  }
+  return Status();
 }
 
 Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result) {
@@ -499,8 +572,15 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
   }
   result->ms.optimise = msSince(t);
 
-  // 7: confidence, loss, history.
+  // 7: confidence, loss, history, the hand's size.
   result->confidence = std::clamp(proposals[chosen]->similarity, 0.0, 1.0);
+  if (options.estimate_hand_scale && !scale_estimate.frozen() &&
+      status == TrackStatus::kTracked &&
+      result->confidence >= options.hand_scale_min_confidence) {
+    t = Clock::now();
+    HOTRACK_RETURN_IF_ERROR(measureScale(best).withContext("hand scale"));
+    result->ms.optimise += msSince(t);
+  }
   if (result->confidence < options.lost_confidence) {
     ++poor_frames;
   } else {
@@ -516,6 +596,8 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
   previous = best;
   result->status = status;
   fillResult(best, result);
+  result->hand_scale = hand_model.scale();
+  result->hand_scale_frozen = !options.estimate_hand_scale || scale_estimate.frozen();
   if (status == TrackStatus::kLost) object_initialised = false;  // re-initialise it as well
   result->ms.total = msSince(start);
   return Status();
@@ -533,6 +615,7 @@ Expected<std::unique_ptr<Tracker>> Tracker::create(const TrackerOptions& options
   auto model = HandModel::defaultModel(options.hand_side, options.hand_scale);
   HOTRACK_RETURN_IF_ERROR(model.status());
   impl->hand_model = *model;
+  impl->scale_estimate.reset(options.hand_scale);
   if (options.object.shape != ObjectShape::kNone) {
     auto object = ObjectModel::fromShape(options.object);
     if (!object) return object.status().withContext("tracker.object");
@@ -582,6 +665,7 @@ Status Tracker::setHandModel(const HandModel& model) {
     HOTRACK_RETURN_IF_ERROR(forest->setHandSide(model.side()).withContext("setHandModel"));
   }
   impl_->hand_model = model;
+  impl_->scale_estimate.reset(model.scale());
   reset();
   return Status();
 }

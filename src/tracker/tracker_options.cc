@@ -16,6 +16,7 @@ TrackerOptions TrackerOptions::forSequence(const SequenceInfo& info) {
   o.hand_side = info.hand_side;
   o.hand_scale = info.hand_scale;
   o.object = info.object;
+  o.estimate_hand_scale = !info.has_hand_scale;
   if (info.has_hsv) {
     HsvRange range;
     range.h_low = info.hsv_low[0];
@@ -64,6 +65,13 @@ Status TrackerOptions::validate() const {
   HOTRACK_RETURN_IF_ERROR(checkIntRange("tracker.lost_frames", lost_frames, 1, 1000));
   if (!(object_turn_margin >= 0.0 && object_turn_margin <= 1.0)) {
     return fieldError("tracker.object_turn_margin", object_turn_margin, "must be in [0, 1]");
+  }
+  if (!(hand_scale_step > 0.0 && hand_scale_step <= 0.2)) {
+    return fieldError("tracker.hand_scale_step", hand_scale_step, "must be in (0, 0.2]");
+  }
+  if (!(hand_scale_min_confidence >= 0.0 && hand_scale_min_confidence <= 1.0)) {
+    return fieldError("tracker.hand_scale_min_confidence", hand_scale_min_confidence,
+                      "must be in [0, 1]");
   }
   if (!(object_turn_min_difference >= 0.0 && object_turn_min_difference <= 1.0)) {
     return fieldError("tracker.object_turn_min_difference", object_turn_min_difference,

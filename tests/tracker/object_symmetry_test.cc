@@ -161,7 +161,9 @@ TEST(ObjectTurns, NearSymmetricBoxesAreNotSpunOntoTheirTwinFace) {
                 every.worst_deg);
     if (d > 0.2) continue;  // the reference: its turns are allowed
     EXPECT_EQ(now.turned, 0) << d;
-    if (d > 0) EXPECT_GT(every.turned, 0) << d << ": the old rule no longer turns these boxes";
+    if (d > 0) {
+      EXPECT_GT(every.turned, 0) << d << ": the old rule no longer turns these boxes";
+    }
   }
 }
 
