@@ -270,14 +270,18 @@ class HOTRACK_EXPORT Tracker {
   /// Tracks one frame. Errors (invalid argument; result.status kNoHand, the tracker's state
   /// unchanged and usable): a null result, an invalid frame or one of another size than the
   /// camera, a classifier error. A frame without a hand is not an error: result.status is
-  /// kNoHand.
+  /// kNoHand. An internal error (kInternal: an energy not finite from the history) also
+  /// forgets the history, so the next frame initialises rather than failing alike.
   Status track(const RgbdFrameView& frame, TrackResult* result);
 
   /// Forgets the history: the next frame initialises.
   void reset();
   /// Starts from a known pose instead of the automatic initialisation: the next frame is
   /// tracked from `pose` (for a user who knows where the hand is, and for ablations that
-  /// separate tracking from initialisation). Error when the pose is not finite.
+  /// separate tracking from initialisation). Errors (the tracker unchanged): a pose that is not
+  /// finite, a hand or object rotation that is not a rotation matrix (orthonormal within 1e-4,
+  /// determinant +1), a hand translation (and, with an object model, an object translation)
+  /// that is not in front of the camera (z > 0) within 2 × input.depth.far_mm.
   Status setPose(const ScenePose& pose);
   /// Replaces the hand model (side, scale, bones); resets the tracker. When the part
   /// classifier is a ForestClassifier and the side changes, its forests are re-read for that

@@ -274,6 +274,12 @@ int run(const TrackCliOptions& o) {
   std::error_code ec;
   fs::create_directories(o.out, ec);
   if (ec) return fail("cannot create " + o.out + ": " + ec.message());
+  // A run that fails must not leave an earlier run's summary beside its own tracked.csv: both
+  // go first, and summary.json is written under a temporary name and renamed when complete.
+  for (const char* name : {"/summary.json", "/tracked.csv"}) {
+    fs::remove(o.out + name, ec);
+    if (ec) return fail("cannot remove the earlier " + o.out + name + ": " + ec.message());
+  }
   const std::string overlay_dir = o.out + "/overlay";
   if (o.overlay_every > 0) {
     fs::create_directories(overlay_dir + "/color", ec);
@@ -431,9 +437,15 @@ int run(const TrackCliOptions& o) {
   summary["optimizer"] = o.optimizer;
   summary["iterations"] = o.iterations;
   summary["threads"] = o.threads;
-  std::ofstream out(o.out + "/summary.json");
-  out << summary.dump(2) << "\n";
-  if (!out) return fail("cannot write " + o.out + "/summary.json");
+  const std::string summary_path = o.out + "/summary.json";
+  {
+    std::ofstream out(summary_path + ".tmp");
+    out << summary.dump(2) << "\n";
+    out.close();
+    if (!out) return fail("cannot write " + summary_path + ".tmp");
+  }
+  fs::rename(summary_path + ".tmp", summary_path, ec);
+  if (ec) return fail("cannot rename " + summary_path + ".tmp: " + ec.message());
   std::printf("tracked %d of %zu frames of %s: median %.2f ms, p95 %.2f ms per frame -> %s\n",
               tracked_frames, total_ms.size(), o.sequence.c_str(), percentile(total_ms, 0.5),
               percentile(total_ms, 0.95), o.out.c_str());

@@ -636,9 +636,13 @@ Status Tracker::track(const RgbdFrameView& frame, TrackResult* result) {
   if (result == nullptr) return invalidArgument("track: result is null");
   const Status s = impl_->trackFrame(frame, result);
   if (!s.ok()) {
-    // A bad frame changes nothing: the history stays as it was before this call.
+    // A bad frame changes nothing: the history stays as it was before this call. A failure
+    // of the tracker's own (an energy or the optimiser not finite from the history) would
+    // fail every later frame the same way, so the history is dropped and the next frame
+    // initialises.
     result->status = TrackStatus::kNoHand;
     result->ms.total = 0;
+    if (s.code() == StatusCode::kInternal) reset();
   }
   return s;
 }
@@ -651,8 +655,36 @@ void Tracker::reset() {
   impl_->previous = impl_->before_previous = ScenePose();
 }
 
+namespace {
+
+// A rotation matrix: orthonormal to float precision, determinant +1.
+bool isRotation(const Eigen::Matrix3d& r) {
+  return (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <= 1e-4 &&
+         r.determinant() > 0;
+}
+
+// In front of the camera and within reach of the depth range (twice its far end), so that a
+// pose the tracker starts from can be seen at all.
+Status checkPlacement(const char* what, const Eigen::Vector3d& t, double far_mm) {
+  if (t.z() > 0 && t.norm() <= 2 * far_mm) return Status();
+  return invalidArgument(std::string("setPose: the ") + what + "'s translation (" +
+                         std::to_string(t.x()) + ", " + std::to_string(t.y()) + ", " +
+                         std::to_string(t.z()) + ") mm is not in front of the camera within " +
+                         std::to_string(2 * far_mm) + " mm (twice input.depth.far_mm)");
+}
+
+}  // namespace
+
 Status Tracker::setPose(const ScenePose& pose) {
   if (!pose.finite()) return invalidArgument("setPose: the pose is not finite");
+  if (!isRotation(pose.hand.rotation))
+    return invalidArgument("setPose: the hand's rotation is not a rotation matrix");
+  if (!isRotation(pose.object.rotation))
+    return invalidArgument("setPose: the object's rotation is not a rotation matrix");
+  const double far_mm = impl_->options.input.depth.far_mm;
+  HOTRACK_RETURN_IF_ERROR(checkPlacement("hand", pose.hand.translation, far_mm));
+  if (!impl_->object_model.empty())
+    HOTRACK_RETURN_IF_ERROR(checkPlacement("object", pose.object.translation, far_mm));
   reset();
   impl_->previous = impl_->before_previous = pose;
   impl_->initialised = true;

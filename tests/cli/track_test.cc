@@ -188,6 +188,26 @@ TEST(TrackCommand, AblationFlagsRun) {
   }
 }
 
+// A run that fails part-way (a damaged depth file) leaves no summary.json, neither its own nor
+// the earlier run's beside its partial tracked.csv.
+TEST(TrackCommand, AFailedRunLeavesNoStaleSummary) {
+  TempDir scratch("cli-stale"), copy("cli-stale-seq"), out("cli-stale-out");
+  fs::copy(sequence(), copy.path(), fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  const std::string dest = " --out " + quoted(out.path()) + " --quiet --overlay-every 0";
+  CliRun run = runCli("track " + quoted(copy.path()) + dest, scratch);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  ASSERT_TRUE(fs::exists(out.file("summary.json")));
+  {
+    std::ofstream damaged(copy.path() + "/depth/000003.png", std::ios::trunc);
+    damaged << "not a png";
+  }
+  run = runCli("track " + quoted(copy.path()) + dest, scratch);
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  EXPECT_NE(run.err.find("000003"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(out.file("summary.json")));
+  EXPECT_FALSE(fs::exists(out.file("summary.json.tmp")));
+}
+
 TEST(TrackCommand, BadArgumentsExitOneNamingThem) {
   TempDir scratch("cli"), out("cli-track-out"), plain("cli-track-plain");
   hotrack_test::TestSequenceOptions small;
@@ -215,6 +235,8 @@ TEST(TrackCommand, BadArgumentsExitOneNamingThem) {
       {"track " + seq + dest + " --optimizer newton", "--optimizer newton"},
       {"track " + seq + dest + " --iterations 0", "optimizer.iterations"},
       {"track " + quoted(plain.path()) + dest + " --labels oracle", "labels"},
+      {"track " + seq + dest + " --hand-scale bogus", "--hand-scale bogus"},
+      {"track " + seq + dest + " --hand-scale 5", "--hand-scale 5"},
       {"track " + quoted(plain.path()) + dest + " --init-from-groundtruth",
        "--init-from-groundtruth"},
   };

@@ -385,6 +385,44 @@ TEST(TrackerModels, SetPoseRejectsANonFinitePoseAndTracksFromAGoodOne) {
   EXPECT_LT(*e->combined_mm, 15.0);
 }
 
+// A zero rotation or a translation of 10^300 mm was accepted once, after which every track()
+// failed until reset(). Each is refused, naming what is wrong, and the tracker keeps tracking.
+TEST(TrackerModels, SetPoseRejectsBadRotationsAndPlacements) {
+  const GeneratedSequence& s = rotateSequence();
+  std::unique_ptr<Tracker> tracker = trackerFor(s, TrackerOptions::forSequence(s.info));
+  ASSERT_NE(tracker, nullptr);
+  struct Case {
+    const char* name;
+    std::function<void(ScenePose*)> spoil;
+    const char* says;
+  };
+  const std::vector<Case> cases = {
+      {"zero hand rotation", [](ScenePose* p) { p->hand.rotation.setZero(); }, "hand's rotation"},
+      {"scaled hand rotation", [](ScenePose* p) { p->hand.rotation *= 2.0; }, "hand's rotation"},
+      {"a reflection", [](ScenePose* p) { p->hand.rotation.col(0) *= -1.0; }, "hand's rotation"},
+      {"zero object rotation", [](ScenePose* p) { p->object.rotation.setZero(); },
+       "object's rotation"},
+      {"hand 1e300 mm away", [](ScenePose* p) { p->hand.translation.z() = 1e300; },
+       "hand's translation"},
+      {"hand behind the camera", [](ScenePose* p) { p->hand.translation.z() = -400; },
+       "hand's translation"},
+      {"object 10 m away", [](ScenePose* p) { p->object.translation.z() = 10000; },
+       "object's translation"},
+  };
+  TrackResult r;
+  for (const Case& c : cases) {
+    ScenePose bad = s.truePose(0);
+    c.spoil(&bad);
+    const Status st = tracker->setPose(bad);
+    EXPECT_EQ(st.code(), StatusCode::kInvalidArgument) << c.name;
+    EXPECT_NE(st.message().find(c.says), std::string::npos) << c.name << ": " << st.message();
+  }
+  ASSERT_TRUE(tracker->track(s.frames[0].view(), &r).ok());
+  EXPECT_EQ(r.status, TrackStatus::kInitialised);  // none of them was taken
+  ASSERT_TRUE(tracker->track(s.frames[1].view(), &r).ok());
+  EXPECT_EQ(r.status, TrackStatus::kTracked);
+}
+
 TEST(TrackerModels, ResetMakesTheNextFrameInitialise) {
   const GeneratedSequence& s = rotateSequence();
   std::unique_ptr<Tracker> tracker = trackerFor(s, TrackerOptions::forSequence(s.info));
