@@ -465,7 +465,12 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
     return Status();
   }
   const bool has_object = !object_model.empty();
+  // The data's self-overlap is part of the visibility stage (StageTimes), though computed
+  // before the initialisation that needs it: at 640×480 in clutter it was 180 ms that no stage
+  // showed (issue 20).
+  t = Clock::now();
   const double self_overlap = dataSelfOverlap(&hand_data, has_object ? &object_data : nullptr);
+  const double self_overlap_ms = msSince(t);
 
   // Automatic initialisation from the frame alone.
   TrackStatus status = TrackStatus::kTracked;
@@ -515,7 +520,7 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
     inputs.silhouette_distance_px = silhouette.data();
     inputs.silhouette_camera = camera;
   }
-  result->ms.visibility = msSince(t);
+  result->ms.visibility = msSince(t) + self_overlap_ms;
 
   // 6: the proposals, concurrently, and the selection of Eq. (2).
   t = Clock::now();
