@@ -85,6 +85,9 @@ RigidPose initialObjectPose(const ObjectModel& object, const DataMixture& object
 
 namespace {
 
+constexpr double kArmDisagreeRad = 0.5236;  // 30°
+constexpr double kMinArmOffsetMm = 30.0;    // an arm centroid nearer the hand's gives no axis
+
 // The 24 rotations that permute the axes with signs (the proper signed permutation matrices).
 std::vector<Eigen::Matrix3d> axisRotations() {
   std::vector<Eigen::Matrix3d> out;
@@ -249,10 +252,25 @@ Status initialiseScene(const InitOptions& options, InitWorkspace& ws,
   // With part labels the orientation is nearly known: the fingers lie away from the palm, the
   // thumb to one side (+x of a right hand, −x of a left one). Tried first, with small turns.
   std::vector<Eigen::Matrix3d> rotations;
-  Eigen::Matrix3d labelled;
-  if (labelledHandFrame(*ws.hand_data, ws.hand_model->side(), &labelled)) {
+  Eigen::Matrix3d labelled = Eigen::Matrix3d::Identity();
+  const bool has_labelled = labelledHandFrame(*ws.hand_data, ws.hand_model->side(), &labelled);
+  if (has_labelled) {
     for (double spin : {0.0, 0.35, -0.35})
       rotations.push_back(Eigen::AngleAxisd(spin, labelled.col(2)).toRotationMatrix() * labelled);
+  }
+  // The arm's direction (issue 19 §1): the wrist-to-fingers axis runs from the arm through the
+  // hand, whatever the finger labels say. When it disagrees with the labelled frame by more than
+  // kArmDisagreeRad (the labels' axis was 28–50° off on another hand geometry), its two palm
+  // orientations come right after the labelled frame's own.
+  if (ws.has_arm) {
+    const Eigen::Vector3d from_arm = hand.centroid - ws.arm_centroid;
+    if (from_arm.norm() > kMinArmOffsetMm) {
+      const Eigen::Vector3d y_dir = from_arm.normalized();
+      if (!has_labelled || labelled.col(1).dot(y_dir) < std::cos(kArmDisagreeRad)) {
+        const auto at = rotations.begin() + (has_labelled ? 1 : 0);
+        rotations.insert(at, {frameFrom(y_dir, -view), frameFrom(y_dir, view)});
+      }
+    }
   }
   for (int h = 0; h < 64; ++h) {
     const int orientation = h % 4;

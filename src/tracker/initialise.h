@@ -30,6 +30,10 @@ struct InitWorkspace {
   VisibilityMap* visibility = nullptr;
   HandKinematics* kinematics = nullptr;
   std::vector<IsotropicGaussian>* object_gaussians = nullptr;
+  // The centroid of the pixels the classifier calls arm, when enough were seen: the hand's
+  // wrist-to-fingers axis points from it through the hand data.
+  bool has_arm = false;
+  Eigen::Vector3d arm_centroid = Eigen::Vector3d::Zero();
 };
 
 /// A first object pose from the object data alone: centroid pushed back by the object's

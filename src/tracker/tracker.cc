@@ -35,6 +35,8 @@ constexpr double kMinHandShare = 0.5;
 constexpr double kScaleMaxAxisView = 0.8;
 constexpr double kScaleNearMm = 10.0;
 constexpr double kScaleMinVisibility = 0.5;
+// Arm pixels (every second each way) the initialiser needs to take the arm's direction.
+constexpr int kMinArmSamples = 60;
 
 // The share of the kept hand-depth pixels of `roi` whose most likely class is a hand part.
 double handShare(const float* hand_depth_mm, const PartHistogramView& h, const PixelRect& roi) {
@@ -52,6 +54,30 @@ double handShare(const float* hand_depth_mm, const PartHistogramView& h, const P
     }
   }
   return kept ? double(hand) / double(kept) : 0.0;
+}
+
+// The 3-D centroid of the kept pixels the classifier calls arm (arm the largest bin); the
+// number of them. Every second pixel each way: a centroid needs no more.
+int armCentroid(const float* hand_depth_mm, const PartHistogramView& h, const PixelRect& roi,
+                const CameraIntrinsics& camera, Eigen::Vector3d* centroid) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int count = 0;
+  for (int y = roi.y; y < roi.y + roi.height; y += 2) {
+    for (int x = roi.x; x < roi.x + roi.width; x += 2) {
+      const std::size_t i = std::size_t(y) * std::size_t(h.width) + std::size_t(x);
+      const float z = hand_depth_mm[i];
+      if (!(z > 0)) continue;
+      const float* b = h.data + i * kNumPartLabels;
+      int best = 0;
+      for (int k = 1; k < kNumPartLabels; ++k)
+        if (b[k] > b[best]) best = k;
+      if (best != int(PartLabel::kArm)) continue;
+      sum += camera.backProject(x, y, z);
+      ++count;
+    }
+  }
+  if (count > 0) *centroid = sum / double(count);
+  return count;
 }
 
 double msSince(Clock::time_point start) {
@@ -484,6 +510,10 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
     result->ms.initialise = msSince(t);
   }
   if (!initialised) {
+    if (hist != nullptr) {
+      ws.has_arm = armCentroid(input.segmented().handDepthMm(), *hist, input.segmented().roi(),
+                               camera, &ws.arm_centroid) >= kMinArmSamples;
+    }
     ScenePose best;
     double best_val = 0;
     HOTRACK_RETURN_IF_ERROR(
