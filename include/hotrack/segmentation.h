@@ -220,6 +220,7 @@ class HOTRACK_EXPORT SegmentedFrame {
   std::vector<std::uint8_t> hsv_;
   std::vector<std::uint8_t> scratch_mask_;
   std::vector<std::int32_t> blob_stack_;
+  std::vector<std::int32_t> morphology_prefix_;
   std::vector<std::int32_t> blob_pixels_;
   std::vector<float> plane_points_;  // RANSAC grid: x, y, 1/d per point
 };

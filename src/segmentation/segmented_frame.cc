@@ -6,6 +6,7 @@
 #include <string>
 
 #include "hotrack/segmentation.h"
+#include "segmentation/binary_morphology.h"
 #include "segmentation/color_mask.h"
 #include "segmentation/option_check.h"
 
@@ -34,25 +35,6 @@ Status ObjectSegmentationOptions::validate() const {
   return Status();
 }
 
-namespace {
-
-// Opening or closing of the rect of a full-size mask, through a full-size scratch mask; the
-// pixels around the rect are 0, which is what the mask holds there.
-void morphology(std::uint8_t* mask, std::uint8_t* scratch, int width, int height,
-                const PixelRect& rect, int op, int radius) {
-  if (radius <= 0) return;
-  const cv::Mat whole(height, width, CV_8UC1, mask);
-  const cv::Mat tmp_whole(height, width, CV_8UC1, scratch);
-  const cv::Rect r(rect.x, rect.y, rect.width, rect.height);
-  cv::Mat src = whole(r), tmp = tmp_whole(r);
-  const cv::Mat kernel =
-      cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * radius + 1, 2 * radius + 1));
-  cv::morphologyEx(src, tmp, op, kernel);
-  tmp.copyTo(src);
-}
-
-}  // namespace
-
 void SegmentedFrame::resize(int width, int height) {
   if (width == width_ && height == height_) return;
   width_ = width;
@@ -62,6 +44,8 @@ void SegmentedFrame::resize(int width, int height) {
   object_depth_.assign(n, 0.0f);
   object_mask_.assign(n, 0);
   scratch_mask_.assign(n, 0);
+  // The morphology's row counts for the largest rectangle, so no frame grows them.
+  morphology_prefix_.assign((std::size_t(width) + 1) * std::size_t(height), 0);
   hsv_.assign(n * 3, 0);
   roi_ = PixelRect{};
 }
@@ -167,10 +151,12 @@ Status SegmentedFrame::compute(const RgbdFrameView& frame, const DepthRangeOptio
       work.y = std::max(roi.y, my0 - g);
       work.width = std::min(roi.x + roi.width, mx1 + g + 1) - work.x;
       work.height = std::min(roi.y + roi.height, my1 + g + 1) - work.y;
-      morphology(object_mask_.data(), scratch_mask_.data(), w, h, work, cv::MORPH_OPEN,
-                 object_options.open_radius_px);
-      morphology(object_mask_.data(), scratch_mask_.data(), w, h, work, cv::MORPH_CLOSE,
-                 object_options.close_radius_px);
+      internal::binaryMorphology(object_mask_.data(), scratch_mask_.data(), w, work,
+                                 internal::MorphologyOp::kOpen, object_options.open_radius_px,
+                                 &morphology_prefix_);
+      internal::binaryMorphology(object_mask_.data(), scratch_mask_.data(), w, work,
+                                 internal::MorphologyOp::kClose, object_options.close_radius_px,
+                                 &morphology_prefix_);
       if (object_options.min_blob_pixels > 1)
         internal::removeSmallBlobs(object_mask_.data(), w, work, object_options.min_blob_pixels,
                                    &blob_stack_, &blob_pixels_);

@@ -189,17 +189,17 @@ TEST(TrackerSteadyState, AutomaticallyInitialisedDoesNotAllocateWhileTracking) {
   }
 }
 
-TEST(TrackerSteadyState, DefaultMorphologyAllocatesOnlyInsideOpenCv) {
+TEST(TrackerSteadyState, DefaultMorphologyDoesNotAllocate) {
   // With the default opening and closing of the object's colour mask (what forSequence gives
-  // a sequence with an object colour), OpenCV allocates per call: cv::getStructuringElement in
-  // segmented_frame.cc and the filter cv::erode / cv::dilate build, about 48 allocations a
-  // frame (measured by backtrace), none of them the tracker's own.
+  // a sequence with an object colour). cv::morphologyEx allocated about 46 times a frame here;
+  // the segmentation's own morphology (segmentation/binary_morphology.h) does not.
   Config c{"two threads, object, default morphology"};
   c.morphology = true;
   std::string statuses;
   const long n = allocationsInSteadyState(c, &statuses);
-  EXPECT_GT(n, 0);
-  EXPECT_LE(n, 10 * 60);
+  if (statuses.find("initialised") == std::string::npos) {
+    EXPECT_EQ(n, 0);
+  }
 }
 
 // The strict reading: after only 6 frames of the first pass. The mixtures are reserved for the
