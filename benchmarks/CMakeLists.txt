@@ -2,7 +2,8 @@ find_package(benchmark REQUIRED)
 
 # One executable per benchmarks/*_bench.cc, linked to the static twin so private kernels can
 # be timed. Each is also registered as a ctest smoke run (label "benchmark"), so a broken
-# benchmark fails the suite; the real measurements are run by scripts/bench.sh.
+# benchmark fails the suite; the real measurements are run by hand as docs/benchmarks.md shows
+# (build/benchmarks/<name>_bench, with --benchmark_out=FILE.json to keep a run to compare).
 file(GLOB _benches CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc")
 foreach(_src IN LISTS _benches)
   get_filename_component(_name ${_src} NAME_WE)

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "hotrack/part_classifier.h"
+#include "core/splitmix64.h"
 
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {
@@ -20,13 +21,8 @@ std::string numberText(double v) {
   return text;
 }
 
-// SplitMix64's finaliser: a frame's seed from (seed, frame) without correlation between frames.
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
+// A frame's seed from (seed, frame) without correlation between frames.
+std::uint64_t mix(std::uint64_t x) { return internal::splitMix64(x); }
 
 // Uniform in [0, 1) from the top 53 bits: the same on every standard library (unlike
 // std::uniform_real_distribution).

@@ -14,6 +14,10 @@ inline std::uint64_t mix64(std::uint64_t z) {
   return z ^ (z >> 31);
 }
 
+/// SplitMix64's finaliser: one step of the generator from state `x` (golden-ratio increment,
+/// then the mix), a bijection used to derive independent seeds from (seed, index) tuples.
+inline std::uint64_t splitMix64(std::uint64_t x) { return mix64(x + 0x9E3779B97F4A7C15ull); }
+
 /// The generator: the state advances by the golden-ratio increment, the output is its mix.
 class SplitMix64 {
  public:

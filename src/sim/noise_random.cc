@@ -41,13 +41,6 @@ double portableLog(double x) {
   return exponent * kLn2Hi + (exponent * kLn2Lo + 2 * s * series);
 }
 
-std::uint64_t splitMix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ull;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-  return x ^ (x >> 31);
-}
-
 double PortableRandom::normal() {
   if (has_spare_) {
     has_spare_ = false;

@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <random>
 
+#include "core/splitmix64.h"
+
 namespace hotrack::internal {
 
 /// The natural logarithm of x > 0 from basic operations only (frexp, then the atanh series of
@@ -16,8 +18,7 @@ namespace hotrack::internal {
 /// x is finite and > 0.
 double portableLog(double x);
 
-/// SplitMix64's finaliser: decorrelates seeds derived from one seed (seed, seed + 1, …).
-std::uint64_t splitMix64(std::uint64_t x);
+// splitMix64 (core/splitmix64.h) decorrelates seeds derived from one seed (seed, seed + 1, …).
 
 class PortableRandom {
  public:

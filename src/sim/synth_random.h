@@ -8,16 +8,13 @@
 #include <cstdint>
 #include <random>
 
+#include "core/splitmix64.h"
+
 namespace hotrack::internal {
 
 /// SplitMix64's finaliser: a bijective mix of 64 bits, used to derive independent seeds from
 /// (seed, stream, index) tuples.
-inline std::uint64_t mixBits(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
+inline std::uint64_t mixBits(std::uint64_t x) { return splitMix64(x); }
 
 /// A seed for item `index` of stream `stream` under the user's `seed`.
 inline std::uint64_t deriveSeed(std::uint64_t seed, std::uint64_t stream, std::uint64_t index) {
