@@ -99,6 +99,9 @@ class HOTRACK_EXPORT ForestClassifier final : public PartClassifier, public Hand
   /// The part forest used on the last frame: 0…3 (HandViewpoint), 4 for parts_any, −1 before
   /// the first frame.
   int lastViewpoint() const;
+  /// Forgets what the last frame left (its forearm direction, the last viewpoint), as before
+  /// the first frame; the buffers keep their size. The tracker calls it after its warm-up.
+  void forgetLastFrame();
   /// Node visits of the last frame (all forests, all pixels) and pixels classified.
   long long lastVisits() const;
   int lastPixels() const;

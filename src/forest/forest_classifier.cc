@@ -364,6 +364,11 @@ void ForestClassifier::forceViewpoint(std::optional<HandViewpoint> viewpoint) {
   impl_->forced = viewpoint;
 }
 int ForestClassifier::lastViewpoint() const { return impl_->last_viewpoint; }
+void ForestClassifier::forgetLastFrame() {
+  impl_->forearm = internal::ProbeFrame();
+  impl_->last_viewpoint = -1;
+  impl_->last_visits = 0;
+}
 long long ForestClassifier::lastVisits() const { return impl_->last_visits; }
 int ForestClassifier::lastPixels() const { return static_cast<int>(impl_->xs.size()); }
 const ForestClassifierOptions& ForestClassifier::options() const { return impl_->options; }

@@ -156,6 +156,7 @@ struct Tracker::Impl {
   void fillEnergies(Proposal& p);
   void fillResult(const ScenePose& pose, TrackResult* result);
   Status measureScale(const ScenePose& best);
+  void warmUp();
 };
 
 Status Tracker::Impl::build() {
@@ -317,6 +318,45 @@ void Tracker::Impl::fillResult(const ScenePose& pose, TrackResult* result) {
   result->object = pose.object;
   result->corners = {};
   if (result->has_object) result->corners = object_model.cornersInCamera(pose.object);
+}
+
+// The input stage once on a made-up frame of the camera's size (a hand-sized disc at 500 mm),
+// so that the first real frame does not pay for the buffers: at 640×480 the first frame's
+// segmentation, classification and mixtures cost 108 ms against 5.5 ms once warm (issue 20
+// §3). Only the input stage's buffers are touched; the tracker's history is not. Its outcome
+// does not matter (an error here is an error of the next frame too, and is reported there).
+void Tracker::Impl::warmUp() {
+  const int w = options.camera.width, h = options.camera.height;
+  RgbdFrame frame;
+  frame.resize(w, h, true);
+  std::uint16_t* depth = frame.depthData();
+  const double r = 0.2 * std::min(w, h);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const double dx = x - 0.5 * w, dy = y - 0.5 * h;
+      depth[std::size_t(y) * std::size_t(w) + std::size_t(x)] =
+          dx * dx + dy * dy <= r * r ? std::uint16_t(500) : std::uint16_t(0);
+    }
+  }
+  std::fill_n(frame.colorData(), std::size_t(w) * std::size_t(h) * 3, std::uint8_t(128));
+  const RgbdFrameView view = frame.view();
+  if (!input.segment(view, options.camera, options.input, HandRegionHint()).ok()) return;
+  const PartHistogramView* hist = nullptr;
+  PartHistogramView hist_view;
+  if (classifier) {
+    PartClassifierInput in;
+    in.frame = view;
+    in.hand_depth = DepthMmView{input.segmented().handDepthMm(), w, h};
+    in.roi = input.segmented().roi();
+    in.object_mask = input.segmented().objectMask();
+    in.camera = options.camera;
+    if (classifier->classify(in, &histograms).ok()) {
+      hist_view = histograms.view();
+      hist = &hist_view;
+    }
+  }
+  (void)input.buildMixtures(hist);  // sizes the mixtures; the made-up data are not kept
+  if (auto* forest = dynamic_cast<ForestClassifier*>(classifier.get())) forest->forgetLastFrame();
 }
 
 // One frame's measure of the hand's size: the hand data's extent along the hand's own axis
@@ -664,6 +704,7 @@ Expected<std::unique_ptr<Tracker>> Tracker::create(const TrackerOptions& options
     if (!classifier) return classifier.status().withContext("tracker.forest");
     impl->classifier = std::move(*classifier);
   }
+  impl->warmUp();
   return std::unique_ptr<Tracker>(new Tracker(std::move(impl)));
 }
 
