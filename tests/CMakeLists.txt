@@ -6,14 +6,20 @@ find_package(GTest REQUIRED)
 # with the executable itself: build/tests/io_sequence_test --gtest_filter='SequenceReader.*'.
 # LINK hotrack          — the shared library, public API only (proves the exports);
 # LINK hotrack_internal — the static twin, for tests of private code under src/.
+# INTERNAL <name>...    — these files (e.g. png_header_test) link hotrack_internal instead: the
+#                         private pieces of a module whose other tests use the public API.
 function(hotrack_add_module_tests module)
-  cmake_parse_arguments(ARG "" "LINK" "LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "LINK" "LABELS;INTERNAL" ${ARGN})
   file(GLOB _tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc")
   foreach(_src IN LISTS _tests)
     get_filename_component(_name ${_src} NAME_WE)
     set(_target ${module}_${_name})
+    set(_link ${ARG_LINK})
+    if(_name IN_LIST ARG_INTERNAL)
+      set(_link hotrack_internal)
+    endif()
     add_executable(${_target} ${_src})
-    target_link_libraries(${_target} PRIVATE hotrack_test_support ${ARG_LINK} GTest::gtest_main
+    target_link_libraries(${_target} PRIVATE hotrack_test_support ${_link} GTest::gtest_main
                                              GTest::gmock hotrack_warnings)
     set_target_properties(${_target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
     add_test(NAME ${module}/${_name} COMMAND ${_target} --gtest_brief=1)

@@ -59,6 +59,8 @@ class AboveTable final : public hotrack::PoseTerm {
       : table_(table), vertices_(boxVertices(object)) {}
   const char* name() const override { return "above_table"; }
 
+  // The adds' statuses are dropped ((void)): a failed add (an index out of range, a non-finite
+  // derivative) is recorded and makes the evaluation fail by itself, naming it.
   double energy(const hotrack::PoseTermView& scene, hotrack::PoseTermGradient* gradient) override {
     const Eigen::Vector3d& n = table_.normal;
     double e = 0;
@@ -68,7 +70,7 @@ class AboveTable final : public hotrack::PoseTerm {
       const double depth = gaussian.sigma - table_.height(gaussian.mean);
       if (depth <= 0) continue;
       e += depth * depth;
-      if (gradient) gradient->addHandGaussian(g, -2.0 * depth * n);
+      if (gradient) (void)gradient->addHandGaussian(g, -2.0 * depth * n);
     }
     if (!scene.hasObject()) return e;
     // The object: points fixed to it, chained to its 6 parameters by the library.
@@ -78,14 +80,14 @@ class AboveTable final : public hotrack::PoseTerm {
         const double depth = -table_.height(p);
         if (depth <= 0) continue;
         e += depth * depth;
-        if (gradient) gradient->addObjectPoint(p, -2.0 * depth * n);
+        if (gradient) (void)gradient->addObjectPoint(p, -2.0 * depth * n);
       }
     } else {
       for (std::size_t l = 0; l < scene.objectMeans().size(); ++l) {
         const double depth = -table_.height(scene.objectMeans()[l]);
         if (depth <= 0) continue;
         e += depth * depth;
-        if (gradient) gradient->addObjectGaussian(int(l), -2.0 * depth * n);
+        if (gradient) (void)gradient->addObjectGaussian(int(l), -2.0 * depth * n);
       }
     }
     return e;

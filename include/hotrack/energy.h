@@ -152,7 +152,8 @@ enum class EnergyPrecision {
 
 /// The options of the individual terms.
 struct HOTRACK_EXPORT EnergyOptions {
-  /// r_max of E_s (Eq. 7), mm; > 0, default 300 (§7: 30 cm).
+  /// r_max of E_s (Eq. 7), mm; (0, 10^5] (100 m: beyond any depth camera's range), default 300
+  /// (§7: 30 cm).
   double semantic_cutoff_mm = 300.0;
   EnergyPrecision precision = EnergyPrecision::kFast;
   /// β, the weight of E_a's model–model part Σ f_i f_j O_ij; [0, 1], default 1 (Eq. 5 as
@@ -180,7 +181,8 @@ struct HOTRACK_EXPORT EnergyOptions {
   /// about c outside every hand Gaussian costs at most c² (a stray arm or object pixel in the
   /// hand's data must not drag the hand).
   double coverage_outlier_mm = 15.0;
-  /// ok, or an error naming the field ("energy.semantic_cutoff_mm = 0: must be > 0").
+  /// ok, or an error naming the field ("energy.semantic_cutoff_mm = 0: must be > 0, at most
+  /// 1e5").
   Status validate() const;
 };
 
@@ -354,26 +356,33 @@ class HOTRACK_EXPORT DataCoverageTerm final : public EnergyTerm {
   double tau_, c2_;
 };
 
+/// The largest weight EnergyWeights::validate accepts: far above any useful weight (the largest
+/// default is 1), it keeps the weighted sum of terms finite (a weight of 1e300 overflows it into
+/// inf, and the optimiser's steps into NaN).
+inline constexpr double kMaxEnergyWeight = 1e6;
+
 /// The weights of Eq. (3)–(4) and §6, the paper's values as defaults. Each must be finite and
-/// >= 0; 0 leaves a term out.
+/// in [0, kMaxEnergyWeight] = [0, 10^6]; 0 leaves a term out.
 struct HOTRACK_EXPORT EnergyWeights {
-  double limits = 0.1;       ///< w_p (rad⁻²-scaled), default 0.1
-  double temporal = 0.1;     ///< w_t, default 0.1
-  double semantic = 3e-7;    ///< w_s, default 3·10⁻⁷
-  double contact = 5e-7;     ///< w_c, default 5·10⁻⁷
-  double occlusion = 1.0;    ///< w_o, default 1.0
-  /// w_f of the object's silhouette term (SilhouetteTerm, not in the paper), mm⁻²; default
-  /// 0.002 (docs/accuracy.md).
+  double limits = 0.1;       ///< w_p (rad⁻²-scaled); [0, 10^6], default 0.1
+  double temporal = 0.1;     ///< w_t; [0, 10^6], default 0.1
+  double semantic = 3e-7;    ///< w_s; [0, 10^6], default 3·10⁻⁷
+  double contact = 5e-7;     ///< w_c; [0, 10^6], default 5·10⁻⁷
+  double occlusion = 1.0;    ///< w_o; [0, 10^6], default 1.0
+  /// w_f of the object's silhouette term (SilhouetteTerm, not in the paper), mm⁻²; [0, 10^6],
+  /// default 0.002 (docs/accuracy.md).
   double silhouette = 0.002;
-  /// w_fh of the hand's silhouette term (HandSilhouetteTerm, not in the paper), mm⁻²; default
-  /// 0 (off) until measured (docs/accuracy.md).
+  /// w_fh of the hand's silhouette term (HandSilhouetteTerm, not in the paper), mm⁻²;
+  /// [0, 10^6], default 0 (off) until measured (docs/accuracy.md).
   double hand_silhouette = 0.0;
-  /// w_d of the data-coverage term (DataCoverageTerm, not in the paper), mm⁻²; default 0
-  /// (off; the tracker's default is 0.015, trackerWeightDefaults).
+  /// w_d of the data-coverage term (DataCoverageTerm, not in the paper), mm⁻²; [0, 10^6],
+  /// default 0 (off; the tracker's default is 0.015, trackerWeightDefaults).
   double coverage = 0.0;
-  /// ok, or an error naming the field ("weights.semantic = -1: must be finite and >= 0").
+  /// ok, or an error naming the field ("weights.semantic = -1: must be finite and >= 0, at
+  /// most 1e6").
   Status validate() const;
 };
+
 
 /// Which combination of terms.
 enum class EnergyKind {
@@ -433,7 +442,8 @@ class HOTRACK_EXPORT CombinedEnergy final : public EnergyTerm {
 //                   hotrack::PoseTermGradient* gradient) override {
 //       const Eigen::Vector3d& p = scene.keypoint(hotrack::HandKeypoint::kWrist);
 //       const double below = std::max(0.0, h_ - (n_.dot(p) - d_));
-//       if (gradient) gradient->addKeypoint(hotrack::HandKeypoint::kWrist, -2.0 * below * n_);
+//       if (gradient)  // (void): a failed add fails the evaluation by itself
+//         (void)gradient->addKeypoint(hotrack::HandKeypoint::kWrist, -2.0 * below * n_);
 //       return below * below;
 //     }
 //     ...
@@ -473,7 +483,9 @@ class HOTRACK_EXPORT PoseTermView {
 /// Where a PoseTerm puts ∂E/∂(what it read). Every add is summed with the others; the library
 /// maps them onto the 32 parameters. Each add checks its arguments: an index out of range or a
 /// value that is not finite is an invalid-argument error naming it, nothing is added, and the
-/// evaluation fails with that error (PoseTerm::evaluate, lastStatus()).
+/// evaluation fails with that error (PoseTerm::evaluate, lastStatus()). So a term may drop an
+/// add's Status, with `(void)` since Status is [[nodiscard]]; it is returned for a term that
+/// wants to stop at the first mistake.
 class HOTRACK_EXPORT PoseTermGradient {
  public:
   /// ∂E/∂δ_param directly, param 0–31 in the order of ScenePose::applyIncrement (hand DOFs

@@ -202,6 +202,15 @@ struct HandAngleLimit {
 /// of the Hand. All contain 0 (the rest pose).
 HOTRACK_EXPORT std::array<HandAngleLimit, kHandNumAngles> defaultHandAngleLimits();
 
+/// The ranges HandModelSpec::validate accepts (at scale 1), generous around a human hand (bones
+/// 10–100 mm, sigmas 5–40 mm) and small enough to keep the kinematics and energies finite.
+inline constexpr double kHandMinBoneMm = 1.0;      ///< HandBoneSpec length_mm, width_mm
+inline constexpr double kHandMaxBoneMm = 500.0;    ///< HandBoneSpec length_mm, width_mm
+inline constexpr double kHandMaxOffsetMm = 500.0;  ///< |each coordinate| of origin_mm, offset_mm
+inline constexpr double kHandMaxRestRotationRad = 6.283185307179586;  ///< |rest_rotation|: 2π
+inline constexpr double kHandMinSigmaMm = 0.1;     ///< HandGaussianSpec sigma_mm
+inline constexpr double kHandMaxSigmaMm = 200.0;   ///< HandGaussianSpec sigma_mm
+
 /// One bone, for a RIGHT hand at scale 1 (the model's scale multiplies every length).
 struct HOTRACK_EXPORT HandBoneSpec {
   std::string name;    ///< a handBoneName(); each of the 16 exactly once
@@ -209,26 +218,30 @@ struct HOTRACK_EXPORT HandBoneSpec {
                        ///< (the 26 DOFs need it): a phalanx hangs from the previous bone of its
                        ///< finger, the thumb metacarpal and the finger proximal phalanges from
                        ///< the palm.
-  /// mm, > 0. A phalanx: from its base joint to the next joint (the distal one: to the
+  /// mm, in [1, 500]. A phalanx: from its base joint to the next joint (the distal one: to the
   /// fingertip) along its +y. The palm: wrist centre to the middle MCP (descriptive only: the
   /// joints on the palm are placed by their `origin`).
   double length_mm = 0;
-  /// mm, > 0: the bone's thickness including soft tissue (the palm: its breadth at the MCPs).
-  /// Descriptive; the default Gaussians' sigmas are half of it.
+  /// mm, in [1, 500]: the bone's thickness including soft tissue (the palm: its breadth at the
+  /// MCPs). Descriptive; the default Gaussians' sigmas are half of it.
   double width_mm = 0;
-  /// Bones attached to the palm only: their base joint in the palm frame, mm. Every other
-  /// bone starts at its parent's end, (0, parent length, 0), and must leave this zero.
+  /// Bones attached to the palm only: their base joint in the palm frame, mm, each coordinate
+  /// within ±500. Every other bone starts at its parent's end, (0, parent length, 0), and must
+  /// leave this zero.
   Eigen::Vector3d origin_mm = Eigen::Vector3d::Zero();
   /// Bones attached to the palm only: the bone frame at zero angles relative to the palm, as an
-  /// axis-angle vector (rad). Other bones are collinear with their parent at rest: zero.
+  /// axis-angle vector (rad), angle (norm) at most 2π. Other bones are collinear with their
+  /// parent at rest: zero.
   Eigen::Vector3d rest_rotation = Eigen::Vector3d::Zero();
 };
 
 /// One of the 30 Gaussians, for a RIGHT hand at scale 1.
 struct HOTRACK_EXPORT HandGaussianSpec {
   std::string bone;                                     ///< the bone it is rigidly attached to
-  Eigen::Vector3d offset_mm = Eigen::Vector3d::Zero();  ///< centre in the bone frame, mm
-  double sigma_mm = 1;  ///< > 0; about the centre's distance to the hand's surface (§5)
+  /// Centre in the bone frame, mm; each coordinate within ±500.
+  Eigen::Vector3d offset_mm = Eigen::Vector3d::Zero();
+  /// mm, in [0.1, 200]; about the centre's distance to the hand's surface (§5).
+  double sigma_mm = 1;
   /// kPalm for the palm, the finger's label for its bones (thumb metacarpal: kThumb); must
   /// match the bone (the semantic term E_s, Eq. 6–7, compares it with the data labels).
   PartLabel part = PartLabel::kPalm;

@@ -55,17 +55,22 @@ HOTRACK_EXPORT const char* objectShapeName(ObjectShape shape);
 /// Parses "box", "cylinder", "sphere" (and "none"); anything else is an error naming the text.
 HOTRACK_EXPORT Expected<ObjectShape> parseObjectShape(const std::string& text);
 
+/// The largest object size, mm (1 km): what ObjectModel::fromShape and the object model file
+/// accept, beyond which the fit's volumes and squared distances lose their precision.
+inline constexpr double kMaxObjectSizeMm = 1e6;
+
 /// A primitive object shape and its size in millimetres.
 /// box: size_mm = edge lengths (a, b, c) along the box's x, y, z;
 /// cylinder: size_mm = (diameter, height, unused), axis along its own z;
 /// sphere: size_mm = (diameter, unused, unused).
 struct HOTRACK_EXPORT ObjectShapeSpec {
   ObjectShape shape = ObjectShape::kNone;
+  /// Each used value in (0, kMaxObjectSizeMm] = (0, 10^6] mm; the unused ones are ignored.
   Eigen::Vector3d size_mm = Eigen::Vector3d::Zero();
 
   /// How many values size_mm uses: 3 for a box, 2 for a cylinder, 1 for a sphere, 0 for none.
   int sizeCount() const;
-  /// ok, or an error naming the size that is not positive and finite.
+  /// ok, or an error naming the size that is not positive and finite or above 10^6 mm.
   Status validate() const;
 };
 

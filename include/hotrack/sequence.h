@@ -19,6 +19,10 @@
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {
 
+/// The most frames a sequence may have: 10^8 (38 days at 30 Hz). Beyond it a frame count is
+/// taken for a mistake (e.g. 2147483647) rather than checked file by file.
+inline constexpr int kMaxSequenceFrames = 100000000;
+
 /// The content of sequence.yaml. Unknown keys are ignored on reading.
 struct HOTRACK_EXPORT SequenceInfo {
   int format_version = 1;       ///< the only version this library reads and writes is 1
@@ -30,11 +34,11 @@ struct HOTRACK_EXPORT SequenceInfo {
   /// Whether sequence.yaml gives hand.scale (read), or is to (write: also when hand_scale is
   /// not 1). Without it the tracker estimates the scale (TrackerOptions::estimate_hand_scale).
   bool has_hand_scale = false;
-  ObjectShapeSpec object;       ///< shape none when the sequence names no object
+  ObjectShapeSpec object;       ///< shape none when the sequence names no object; (0, 10^6] mm
   bool has_hsv = false;         ///< whether object.hsv_low / hsv_high were given
   std::array<int, 3> hsv_low{{0, 0, 0}};     ///< OpenCV HSV: H 0–179, S and V 0–255
   std::array<int, 3> hsv_high{{179, 255, 255}};
-  int frames = 0;               ///< number of frames; >= 0
+  int frames = 0;               ///< number of frames; 0 to kMaxSequenceFrames (10^8)
 
   /// ok, or an error naming the key (as its dotted name, e.g. "camera.fx") that is wrong.
   Status validate() const;
@@ -50,8 +54,11 @@ HOTRACK_EXPORT Status writeSequenceInfo(const std::string& dir, const SequenceIn
 
 /// A FrameSource over a sequence directory. Opening reads sequence.yaml and checks that every
 /// depth file 000000 … frames−1 exists (a gap is an error naming the first missing file) and
-/// which optional folders (color/, labels/) and files (groundtruth.csv) are present. Each
-/// next() reads one frame and checks its size, type and channel count against sequence.yaml.
+/// which optional folders (color/, labels/) and files (groundtruth.csv) are present; one that
+/// is there but unusable (a directory where a file belongs or the reverse, a FIFO, a symbolic
+/// link loop, no read permission) is an error naming it. Each next() reads one frame and checks
+/// its size, type and channel count against sequence.yaml — from the PNG header first, so that
+/// a file claiming a larger image is refused before anything is decoded or allocated for it.
 class HOTRACK_EXPORT ImageSequenceSource final : public FrameSource {
  public:
   static Expected<std::unique_ptr<ImageSequenceSource>> open(const std::string& dir);

@@ -2,9 +2,17 @@
 //
 // No exception crosses the public API. A failed call returns a Status whose message names
 // what was wrong: the option or key, the file and line, or the frame index.
+//
+// Both types are [[nodiscard]]: a call whose Status or Expected is dropped is a compiler warning.
+// Where ignoring one is right, say so with `(void)call();` and a comment why.
+//
+// Reading the value of an Expected that holds an error (`*e`, `e->`, `e.value()`) is a
+// programming error, as with Abseil's StatusOr, but a defined one in every build type: it prints
+// "hotrack: Expected<T> accessed without a value: <status>" to stderr and calls std::abort().
+// (The library throws no exceptions, so unlike StatusOr::value() nothing is thrown.) Check ok()
+// first, or use valueOr().
 #pragma once
 
-#include <cassert>
 #include <optional>
 #include <string>
 #include <utility>
@@ -29,6 +37,11 @@ enum class StatusCode {
 
 /// The name of a code, e.g. "invalid argument".
 HOTRACK_EXPORT const char* statusCodeName(StatusCode code);
+
+// [[nodiscard]] is given on a declaration of its own because GCC does not accept it beside the
+// GNU visibility attribute that HOTRACK_EXPORT expands to; the attribute carries over to the
+// definition.
+class [[nodiscard]] Status;
 
 /// The outcome of a call: ok, or a code with a message naming what was wrong.
 /// Invariant: ok() if and only if code() == StatusCode::kOk, and then message() is empty.
@@ -62,10 +75,23 @@ HOTRACK_EXPORT Status ioError(std::string message);
 HOTRACK_EXPORT Status parseError(std::string message);
 HOTRACK_EXPORT Status endOfStream(std::string message);
 
+// Not "internal": hotrack::internal (outside the ABI namespace) is the library's private
+// namespace, and a second one here would make `internal::` ambiguous inside the library.
+namespace status_detail {
+/// Prints "hotrack: Expected<T> accessed without a value: <status>" to stderr and aborts: the
+/// defined failure of reading the value of an Expected that holds an error.
+[[noreturn]] HOTRACK_EXPORT void dieOnExpectedWithoutValue(const Status& status);
+}  // namespace status_detail
+
 /// A value of type T, or the Status that says why there is none.
 /// Invariant: exactly one of a value and a non-ok status is held.
+///
+/// The value is read with value(), * or ->; on an rvalue (`std::move(e).value()`,
+/// `std::move(*e)`, `*std::move(e)`) it is moved out, so a move-only T such as std::unique_ptr can
+/// be taken: `std::unique_ptr<Tracker> t = std::move(*Tracker::create(options));`. Reading the
+/// value of an Expected that holds an error prints its status to stderr and aborts (see above).
 template <typename T>
-class Expected {
+class [[nodiscard]] Expected {
  public:
   Expected(T value) : value_(std::move(value)) {}  // NOLINT(google-explicit-constructor)
   Expected(Status status) : status_(std::move(status)) {  // NOLINT(google-explicit-constructor)
@@ -77,28 +103,42 @@ class Expected {
   /// ok when a value is held.
   const Status& status() const { return status_; }
 
-  /// The value. Precondition: ok().
+  /// The value. Precondition: ok(); without a value, prints the status and aborts.
   T& value() & {
-    assert(ok());
+    checkHasValue();
     return *value_;
   }
   const T& value() const& {
-    assert(ok());
+    checkHasValue();
     return *value_;
   }
   T&& value() && {
-    assert(ok());
+    checkHasValue();
+    return std::move(*value_);
+  }
+  const T&& value() const&& {
+    checkHasValue();
     return std::move(*value_);
   }
   T& operator*() & { return value(); }
   const T& operator*() const& { return value(); }
+  T&& operator*() && { return std::move(*this).value(); }
+  const T&& operator*() const&& { return std::move(*this).value(); }
+  // No rvalue operator->: a member of a temporary is reached through the lvalue overloads,
+  // and moving out is spelled std::move(*e) or std::move(e).value().
   T* operator->() { return &value(); }
   const T* operator->() const { return &value(); }
 
   /// The value, or `fallback` when there is none.
   T valueOr(T fallback) const& { return ok() ? *value_ : std::move(fallback); }
+  /// The same on an rvalue: the value is moved out (so a move-only T works).
+  T valueOr(T fallback) && { return ok() ? std::move(*value_) : std::move(fallback); }
 
  private:
+  void checkHasValue() const {
+    if (!value_.has_value()) status_detail::dieOnExpectedWithoutValue(status_);
+  }
+
   std::optional<T> value_;
   Status status_;
 };

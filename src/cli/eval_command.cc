@@ -160,7 +160,9 @@ hotrack::Expected<SequenceResult> evaluateInput(const EvalInput& input,
   if (!info) return info.status();
   const std::string truth_path = (fs::path(input.sequence) / "groundtruth.csv").string();
   std::error_code ec;
-  if (!fs::is_regular_file(truth_path, ec))
+  // Only nothing there is "no ground truth"; a directory, FIFO or unreadable file there is
+  // readPointTable's error saying which.
+  if (!fs::exists(fs::symlink_status(truth_path, ec)))
     return hotrack::notFound(truth_path +
                              ": file not found (the sequence has no ground truth "
                              "to evaluate against)");
@@ -168,7 +170,7 @@ hotrack::Expected<SequenceResult> evaluateInput(const EvalInput& input,
   if (!truth) return truth.status();
   if (fs::is_directory(input.tracked, ec))
     return hotrack::invalidArgument(input.tracked + ": is a directory, expected the tracker's CSV");
-  if (!fs::is_regular_file(input.tracked, ec))
+  if (!fs::exists(fs::symlink_status(input.tracked, ec)))
     return hotrack::notFound(input.tracked + ": file not found (the tracker's CSV)");
   auto tracked = hotrack::readPointTable(input.tracked);
   if (!tracked) return tracked.status();

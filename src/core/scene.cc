@@ -1,6 +1,7 @@
 #include "hotrack/scene.h"
 
 #include <cmath>
+#include <sstream>
 
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {
@@ -58,10 +59,13 @@ int ObjectShapeSpec::sizeCount() const {
 
 Status ObjectShapeSpec::validate() const {
   for (int i = 0; i < sizeCount(); ++i) {
-    if (!std::isfinite(size_mm[i]) || size_mm[i] <= 0)
-      return invalidArgument("object.size_mm[" + std::to_string(i) + "] = " +
-                             std::to_string(size_mm[i]) + " for a " + objectShapeName(shape) +
-                             ": must be a positive length in mm");
+    if (!std::isfinite(size_mm[i]) || size_mm[i] <= 0 || size_mm[i] > kMaxObjectSizeMm) {
+      std::ostringstream value;  // not std::to_string: 1e300 would print 301 digits
+      value << size_mm[i];
+      return invalidArgument("object.size_mm[" + std::to_string(i) + "] = " + value.str() +
+                             " for a " + objectShapeName(shape) +
+                             ": must be a positive length in mm, at most 1e6");
+    }
   }
   return Status();
 }

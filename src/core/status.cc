@@ -1,5 +1,8 @@
 #include "hotrack/status.h"
 
+#include <cstdio>
+#include <cstdlib>
+
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {
 
@@ -43,6 +46,19 @@ Status parseError(std::string message) {
 Status endOfStream(std::string message) {
   return Status(StatusCode::kEndOfStream, std::move(message));
 }
+
+namespace status_detail {
+
+void dieOnExpectedWithoutValue(const Status& status) {
+  // stdio rather than iostream: this may run before or after static initialisation, and must
+  // print even when the program's streams are in a bad state.
+  std::fprintf(stderr, "hotrack: Expected<T> accessed without a value: %s\n",
+               status.toString().c_str());
+  std::fflush(stderr);
+  std::abort();
+}
+
+}  // namespace status_detail
 
 }  // namespace HOTRACK_ABI_NAMESPACE
 }  // namespace hotrack

@@ -127,8 +127,9 @@ double dataSelfOverlap(const DataMixture* hand_data, const DataMixture* object_d
 }
 
 Status EnergyOptions::validate() const {
-  if (!(std::isfinite(semantic_cutoff_mm) && semantic_cutoff_mm > 0)) {
-    return fieldError("energy.semantic_cutoff_mm", semantic_cutoff_mm, "must be > 0");
+  if (!(std::isfinite(semantic_cutoff_mm) && semantic_cutoff_mm > 0 &&
+        semantic_cutoff_mm <= 1e5)) {
+    return fieldError("energy.semantic_cutoff_mm", semantic_cutoff_mm, "must be > 0, at most 1e5");
   }
   if (!(self_overlap_weight >= 0.0 && self_overlap_weight <= 1.0)) {
     return fieldError("energy.self_overlap_weight", self_overlap_weight,
@@ -161,8 +162,8 @@ Status EnergyWeights::validate() const {
                                                    {"weights.hand_silhouette", hand_silhouette},
                                                    {"weights.coverage", coverage}};
   for (const auto& [name, value] : fields) {
-    if (!(std::isfinite(value) && value >= 0)) {
-      return fieldError(name, value, "must be finite and >= 0");
+    if (!(std::isfinite(value) && value >= 0 && value <= kMaxEnergyWeight)) {
+      return fieldError(name, value, "must be finite and >= 0, at most 1e6");
     }
   }
   return Status();

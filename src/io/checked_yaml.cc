@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/file_check.h"
+
 namespace hotrack::internal {
 
 namespace {
@@ -148,7 +150,7 @@ Status checkYamlText(const std::string& path, const std::string& text, const std
 Status openCheckedYaml(const std::string& path, const std::string& what, cv::FileStorage* storage) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) return notFound(path + ": " + what + " not found");
+  HOTRACK_RETURN_IF_ERROR(checkReadableFile(path, what));
   const std::uintmax_t size = fs::file_size(path, ec);
   if (ec) return ioError(path + ": cannot read its size (" + ec.message() + ")");
   if (size == 0) return parseError(path + ": file is empty");

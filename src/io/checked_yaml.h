@@ -33,7 +33,8 @@ inline constexpr std::size_t kYamlFileMaxBytes = 1 << 20;
 Status checkYamlText(const std::string& path, const std::string& text, const std::string& what);
 
 /// Reads `path`, checks it with checkYamlText and opens it in `storage` from memory. Errors:
-/// kNotFound (no file), kIoError, kParseError (too large, too deep, XML, unparsable). `what`
+/// kNotFound (no file), kIoError (a directory, FIFO, symbolic-link loop or unreadable file:
+/// io/file_check.h; a failed read), kParseError (too large, too deep, XML, unparsable). `what`
 /// names the kind of file in messages.
 Status openCheckedYaml(const std::string& path, const std::string& what, cv::FileStorage* storage);
 
@@ -66,10 +67,15 @@ class YamlReader {
     return Status();
   }
 
+  // Any 32-bit integer (checkYamlText refuses integer literals beyond it); the caller checks the
+  // key's own range, so that its message can say what the range is and why.
   Status integer(const cv::FileNode& n, const std::string& key, int* out) const {
     double v = 0;
     HOTRACK_RETURN_IF_ERROR(real(n, key, &v));
-    if (v != std::floor(v) || std::abs(v) > 2e9) return error(key, "must be an integer");
+    if (v != std::floor(v)) return error(key, "must be an integer");
+    if (v < -2147483648.0 || v > 2147483647.0)
+      return error(key, "is " + cv::format("%.17g", v) +
+                            ": must be an integer from -2147483648 to 2147483647");
     *out = static_cast<int>(v);
     return Status();
   }

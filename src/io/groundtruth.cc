@@ -2,6 +2,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <map>
@@ -9,6 +10,7 @@
 
 #include "hotrack/groundtruth.h"
 #include "io/csv.h"
+#include "io/file_check.h"
 
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {
@@ -82,8 +84,11 @@ const AnnotatedPoints* PointTable::find(std::int64_t frame) const {
 }
 
 Expected<PointTable> readPointTable(const std::string& path) {
+  // First: an ifstream opens a directory without complaint (and then reads nothing), and
+  // blocks on a FIFO until something writes to it.
+  HOTRACK_RETURN_IF_ERROR(internal::checkReadableFile(path, "point table file"));
   std::ifstream in(path, std::ios::binary);
-  if (!in) return notFound(path + ": cannot open file");
+  if (!in) return ioError(path + ": cannot open file (" + std::strerror(errno) + ")");
   const std::vector<std::string>& known = pointTableColumns();
 
   std::string line;

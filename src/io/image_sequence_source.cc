@@ -1,12 +1,18 @@
 // A FrameSource over a sequence directory in the on-disk format.
+#include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <vector>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "hotrack/sequence.h"
+#include "io/file_check.h"
+#include "io/png_header.h"
 
 namespace fs = std::filesystem;
 
@@ -35,13 +41,60 @@ std::string describeType(const cv::Mat& m) {
   return std::string(bits) + ", " + std::to_string(m.channels()) + " channel(s)";
 }
 
-// Reads one PNG and checks its type and size; errors name the file.
+// Whether a PNG whose header says `h` can decode (cv::IMREAD_UNCHANGED) to `type`: the check
+// before decoding. It refuses only what would fail the check after decoding anyway (which
+// stays, e.g. for a palette with transparency, which decodes to 4 channels).
+bool headerCanGive(const internal::PngHeader& h, int type) {
+  switch (type) {
+    case CV_16UC1: return h.color_type == 0 && h.bit_depth == 16;
+    case CV_8UC1: return h.color_type == 0 && h.bit_depth <= 8;
+    case CV_8UC3: return (h.color_type == 2 && h.bit_depth == 8) || h.color_type == 3;
+    default: return true;
+  }
+}
+
+// Reads one PNG and checks its type and size; errors name the file. The header is checked
+// before decoding, so that a file claiming a huge image (30000 × 30000 at 16 bits is 1.8 GB)
+// is refused without allocating it; the file is read into memory once, so the bytes checked
+// are the bytes decoded.
 Status readImage(const std::string& path, int expected_type, const char* expected_text,
                  const CameraIntrinsics& camera, cv::Mat* image) {
+  HOTRACK_RETURN_IF_ERROR(internal::checkReadableFile(path, "file"));
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) return notFound(path + ": file not found");
+  const std::uintmax_t bytes = fs::file_size(path, ec);
+  if (ec) return ioError(path + ": cannot read its size (" + ec.message() + ")");
+  // A generous bound on a PNG of the camera's size: 16 times the raw pixels (row filter bytes
+  // included; deflate's stored blocks and many small IDAT chunks stay well below it) plus
+  // 4 MiB for ancillary chunks such as an ICC profile.
+  const std::uintmax_t raw = std::uintmax_t(camera.width) * std::uintmax_t(camera.height) *
+                                 CV_ELEM_SIZE(expected_type) +
+                             std::uintmax_t(camera.height);
+  const std::uintmax_t max_bytes = 16 * raw + (std::uintmax_t(4) << 20);
+  if (bytes > max_bytes)
+    return parseError(path + ": file is " + std::to_string(bytes) + " bytes, more than a PNG of " +
+                      std::to_string(camera.width) + "x" + std::to_string(camera.height) +
+                      " (sequence.yaml's camera) can need (at most " + std::to_string(max_bytes) +
+                      ")");
+  std::vector<std::uint8_t> data(static_cast<std::size_t>(bytes));
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return ioError(path + ": cannot be opened for reading (" + std::strerror(errno) + ")");
+    in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(data.size()));
+    if (static_cast<std::uintmax_t>(in.gcount()) != bytes)
+      return ioError(path + ": read failed (" + std::to_string(in.gcount()) + " of " +
+                     std::to_string(bytes) + " bytes read)");
+  }
+  auto header = internal::parsePngHeader(data.data(), data.size(), path);
+  if (!header) return header.status();
+  if (!headerCanGive(*header, expected_type))
+    return parseError(path + ": image is " + header->describe() + ", expected " + expected_text);
+  if (header->width != std::uint32_t(camera.width) ||
+      header->height != std::uint32_t(camera.height))
+    return parseError(path + ": image is " + std::to_string(header->width) + "x" +
+                      std::to_string(header->height) + " (PNG header), sequence.yaml says camera " +
+                      std::to_string(camera.width) + "x" + std::to_string(camera.height));
   try {
-    *image = cv::imread(path, cv::IMREAD_UNCHANGED);
+    *image = cv::imdecode(data, cv::IMREAD_UNCHANGED);
   } catch (const cv::Exception& e) {
     return parseError(path + ": cannot decode image (" + e.msg + ")");
   }
@@ -72,17 +125,42 @@ std::int64_t countFrameFiles(const std::string& folder) {
 Status checkNumbering(const std::string& dir, const std::string& folder, int frames) {
   for (int i = 0; i < frames; ++i) {
     const std::string path = sequenceFramePath(dir, folder, i);
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec))
-      return notFound(path + ": file not found (frames are numbered 000000 to " +
+    const Status usable = internal::checkReadableFile(path, "file");
+    if (usable.code() == StatusCode::kNotFound)
+      return notFound(usable.message() + " (frames are numbered 000000 to " +
                       sequenceFramePath(dir, folder, frames - 1).substr(dir.size() + 1) +
                       " with no gaps)");
+    HOTRACK_RETURN_IF_ERROR(usable);  // a directory, FIFO, link loop, no permission
   }
   const std::int64_t found = countFrameFiles(dir + "/" + folder);
   if (found != frames)
     return parseError(dir + "/" + folder + "/: holds " + std::to_string(found) +
                       " numbered frame files but sequence.yaml says frames: " +
                       std::to_string(frames));
+  return Status();
+}
+
+// Whether the frame folder `name` is in the sequence. Absent is fine unless required; anything
+// else there that is not a readable folder is an error naming it.
+Status checkFolder(const std::string& dir, const std::string& name, bool required, bool* present) {
+  const std::string path = dir + "/" + name;
+  *present = false;
+  std::error_code ec;
+  if (!internal::pathExists(path)) {
+    if (required) return notFound(path + "/: folder not found (" + name + " images are required)");
+    return Status();
+  }
+  const fs::file_status status = fs::status(path, ec);
+  if (status.type() == fs::file_type::not_found)
+    return notFound(path + ": a symbolic link to a missing folder");
+  if (ec) {
+    if (ec == std::errc::too_many_symbolic_link_levels)
+      return ioError(path + ": symbolic link loop (too many levels of symbolic links)");
+    return ioError(path + ": cannot be read (" + ec.message() + ")");
+  }
+  if (status.type() != fs::file_type::directory)
+    return ioError(path + ": is not a folder (" + name + "/ holds the frame PNGs)");
+  *present = true;
   return Status();
 }
 
@@ -106,15 +184,19 @@ Expected<std::unique_ptr<ImageSequenceSource>> ImageSequenceSource::open(const s
   auto impl = std::make_unique<Impl>();
   impl->dir = dir;
   impl->info = *info;
-  std::error_code ec;
-  if (!fs::is_directory(dir + "/depth", ec))
-    return notFound(dir + "/depth/: folder not found (depth images are required)");
+  bool has_depth = false;
+  HOTRACK_RETURN_IF_ERROR(checkFolder(dir, "depth", /*required=*/true, &has_depth));
   HOTRACK_RETURN_IF_ERROR(checkNumbering(dir, "depth", info->frames));
-  impl->has_color = fs::is_directory(dir + "/color", ec);
+  HOTRACK_RETURN_IF_ERROR(checkFolder(dir, "color", /*required=*/false, &impl->has_color));
   if (impl->has_color) HOTRACK_RETURN_IF_ERROR(checkNumbering(dir, "color", info->frames));
-  impl->has_labels = fs::is_directory(dir + "/labels", ec);
+  HOTRACK_RETURN_IF_ERROR(checkFolder(dir, "labels", /*required=*/false, &impl->has_labels));
   if (impl->has_labels) HOTRACK_RETURN_IF_ERROR(checkNumbering(dir, "labels", info->frames));
-  impl->has_groundtruth = fs::is_regular_file(dir + "/groundtruth.csv", ec);
+  // groundtruth.csv is optional, but one that is there and cannot be read (a directory, a FIFO,
+  // no permission) is an error, not "no ground truth": an evaluation would silently have none.
+  const std::string groundtruth = dir + "/groundtruth.csv";
+  impl->has_groundtruth = internal::pathExists(groundtruth);
+  if (impl->has_groundtruth)
+    HOTRACK_RETURN_IF_ERROR(internal::checkReadableFile(groundtruth, "ground-truth file"));
   return std::unique_ptr<ImageSequenceSource>(new ImageSequenceSource(std::move(impl)));
 }
 

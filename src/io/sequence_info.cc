@@ -7,6 +7,7 @@
 
 #include "hotrack/sequence.h"
 #include "io/checked_yaml.h"
+#include "io/file_check.h"
 
 namespace fs = std::filesystem;
 
@@ -119,6 +120,9 @@ Status readInfo(const cv::FileStorage& storage, const YamlReader& yaml, Sequence
 
   HOTRACK_RETURN_IF_ERROR(yaml.child(root, "frames", "frames", true, &n));
   HOTRACK_RETURN_IF_ERROR(yaml.integer(n, "frames", &info->frames));
+  if (info->frames < 0 || info->frames > kMaxSequenceFrames)
+    return yaml.error("frames", "is " + std::to_string(info->frames) +
+                                    ": must be 0 to 100000000 (10^8)");
   return Status();
 }
 
@@ -150,17 +154,20 @@ Status SequenceInfo::validate() const {
       }
     }
   }
-  if (frames < 0)
-    return invalidArgument("frames = " + std::to_string(frames) + ": must be >= 0");
+  if (frames < 0 || frames > kMaxSequenceFrames)
+    return invalidArgument("frames = " + std::to_string(frames) +
+                           ": must be 0 to 100000000 (10^8)");
   return Status();
 }
 
 Expected<SequenceInfo> readSequenceInfo(const std::string& dir) {
   std::string path = dir + "/sequence.yaml";
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) {
+  // Whatever is at sequence.yaml (or else sequence.json) is the description: a directory, FIFO,
+  // link loop or unreadable file there is an error saying so (openCheckedYaml), not "not found".
+  if (!internal::pathExists(path)) {
     const std::string json = dir + "/sequence.json";
-    if (!fs::is_regular_file(json, ec)) {
+    if (!internal::pathExists(json)) {
       if (!fs::is_directory(dir, ec)) return notFound(dir + ": no such sequence directory");
       return notFound(path + ": file not found (every sequence needs one)");
     }

@@ -93,16 +93,26 @@ Status validateBones(const std::vector<HandBoneSpec>& bones) {
                                "' in the fixed 26-DOF skeleton, not from '" + bone.parent + "'");
     }
 
-    if (!std::isfinite(bone.length_mm) || bone.length_mm <= 0)
+    // Ranges: a human hand's bones are 10–100 mm long; the bounds leave room for any hand and
+    // for scale, and keep the kinematics finite (1e300 made NaN only at track()).
+    if (!std::isfinite(bone.length_mm) || bone.length_mm < kHandMinBoneMm ||
+        bone.length_mm > kHandMaxBoneMm)
       return invalidArgument(boneKey(i, "length_mm") + " = " + numberText(bone.length_mm) + " ('" +
-                             bone.name + "'): must be a positive length in mm");
-    if (!std::isfinite(bone.width_mm) || bone.width_mm <= 0)
+                             bone.name + "'): must be a length in [1, 500] mm");
+    if (!std::isfinite(bone.width_mm) || bone.width_mm < kHandMinBoneMm ||
+        bone.width_mm > kHandMaxBoneMm)
       return invalidArgument(boneKey(i, "width_mm") + " = " + numberText(bone.width_mm) + " ('" +
-                             bone.name + "'): must be a positive width in mm");
+                             bone.name + "'): must be a width in [1, 500] mm");
     if (!isFinite(bone.origin_mm))
       return invalidArgument(boneKey(i, "origin_mm") + ": must be finite");
+    if (bone.origin_mm.cwiseAbs().maxCoeff() > kHandMaxOffsetMm)
+      return invalidArgument(boneKey(i, "origin_mm") + ": each coordinate must be within ±500 mm");
     if (!isFinite(bone.rest_rotation))
       return invalidArgument(boneKey(i, "rest_rotation") + ": must be finite");
+    if (bone.rest_rotation.norm() > kHandMaxRestRotationRad)
+      return invalidArgument(boneKey(i, "rest_rotation") + ": angle " +
+                             numberText(bone.rest_rotation.norm()) +
+                             " rad: must be at most 2 pi (one turn)");
     const bool on_palm = expected_parent == 0;
     if (!on_palm && (!bone.origin_mm.isZero(0) || !bone.rest_rotation.isZero(0))) {
       const std::string why = expected_parent < 0
@@ -146,9 +156,12 @@ Status validateGaussians(const std::vector<HandGaussianSpec>& gaussians) {
     if (b < 0) return invalidArgument(gaussianKey(i, "bone") + ": unknown bone '" + g.bone + "'");
     if (!isFinite(g.offset_mm))
       return invalidArgument(gaussianKey(i, "offset_mm") + ": must be finite");
-    if (!std::isfinite(g.sigma_mm) || g.sigma_mm <= 0)
+    if (g.offset_mm.cwiseAbs().maxCoeff() > kHandMaxOffsetMm)
+      return invalidArgument(gaussianKey(i, "offset_mm") +
+                             ": each coordinate must be within ±500 mm");
+    if (!std::isfinite(g.sigma_mm) || g.sigma_mm < kHandMinSigmaMm || g.sigma_mm > kHandMaxSigmaMm)
       return invalidArgument(gaussianKey(i, "sigma_mm") + " = " + numberText(g.sigma_mm) +
-                             ": must be a positive length in mm");
+                             ": must be a length in [0.1, 200] mm");
     if (!isHandPart(g.part))
       return invalidArgument(gaussianKey(i, "part") + ": '" + partLabelName(g.part) +
                              "' is not a hand part (palm, thumb, index, middle, ring, little)");

@@ -45,6 +45,9 @@ Eigen::Matrix3d rotationExp(const Eigen::Vector3d& w) {
   return Eigen::Matrix3d::Identity() + a * k + b * (k * k);
 }
 
+// ObjectShapeSpec::validate (sequence.yaml) and the fit accept the same sizes.
+static_assert(kMaxObjectSizeMm == object_fit::kMaxCoordinateMm);
+
 Status validateShape(const ObjectShapeSpec& spec) {
   if (spec.shape == ObjectShape::kNone)
     return invalidArgument("shape = none: fromShape needs a box, cylinder or sphere");

@@ -20,6 +20,7 @@
 
 #include "hotrack/object_model.h"
 #include "io/checked_yaml.h"
+#include "io/file_check.h"
 #include "model/object_fit.h"
 
 namespace hotrack {
@@ -243,10 +244,13 @@ Expected<ModelContent> parseModelText(const std::string& text, const std::string
 }  // namespace object_io
 
 Expected<ObjectModel> ObjectModel::load(const std::string& path) {
+  {
+    const Status usable = internal::checkReadableFile(path, "object model file");
+    if (usable.code() == StatusCode::kNotFound)
+      return notFound(path + ": no such object model file");
+    HOTRACK_RETURN_IF_ERROR(usable);  // a directory, FIFO, link loop, no permission
+  }
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) return notFound(path + ": no such object model file");
-  if (std::filesystem::is_directory(path, ec))
-    return ioError(path + ": is a directory, not an object model file");
   std::string text;
   {
     const std::uintmax_t bytes = std::filesystem::file_size(path, ec);

@@ -180,7 +180,9 @@ struct TrackedTableWriter::Impl {
 TrackedTableWriter::TrackedTableWriter(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 
 TrackedTableWriter::~TrackedTableWriter() {
-  if (impl_) close();
+  // A destructor cannot report: the header documents that its status is ignored, and a caller
+  // that needs to know calls close() itself (the second close() here then does nothing).
+  if (impl_) (void)close();
 }
 
 Expected<std::unique_ptr<TrackedTableWriter>> TrackedTableWriter::open(

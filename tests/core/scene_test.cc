@@ -131,6 +131,9 @@ TEST(ObjectShapeSpec, ValidateRejectsBadSizesNamingTheIndex) {
       {spec(ObjectShape::kCylinder, -70, 120, 0), 0}, {spec(ObjectShape::kCylinder, 70, 0, 0), 1},
       {spec(ObjectShape::kCylinder, 70, nan, 0), 1},  {spec(ObjectShape::kSphere, 0, 0, 0), 0},
       {spec(ObjectShape::kSphere, nan, 1, 1), 0},
+      // Above 10^6 mm (what ObjectModel::fromShape accepts): 1e300 used to pass `hotrack info`.
+      {spec(ObjectShape::kBox, 60, 1e300, 20), 1},
+      {spec(ObjectShape::kSphere, 1e6 + 1, 0, 0), 0},
   };
   for (const Case& c : cases) {
     const std::string label =
@@ -142,6 +145,9 @@ TEST(ObjectShapeSpec, ValidateRejectsBadSizesNamingTheIndex) {
     EXPECT_TRUE(contains(s.message(), "size_mm[" + std::to_string(c.index) + "]")) << s.message();
     EXPECT_TRUE(contains(s.message(), hotrack::objectShapeName(c.spec.shape))) << s.message();
   }
+  EXPECT_TRUE(spec(ObjectShape::kBox, 1e6, 1e6, 1e6).validate().ok());
+  EXPECT_EQ(spec(ObjectShape::kBox, 60, 1e300, 20).validate().message(),
+            "object.size_mm[1] = 1e+300 for a box: must be a positive length in mm, at most 1e6");
 }
 
 TEST(ObjectCornersLocal, Box) {

@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 #include <hotrack/status.h>
 
+#include <csignal>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -137,6 +139,67 @@ TEST(Expected, ArrowAndMoveOut) {
   std::unique_ptr<int> owned = std::move(p).value();
   ASSERT_NE(owned, nullptr);
   EXPECT_EQ(*owned, 5);
+}
+
+// std::move(*Tracker::create(o)) must move the value out: the rvalue overloads give T&&.
+static_assert(std::is_same_v<decltype(*std::declval<Expected<std::unique_ptr<int>>>()),
+                             std::unique_ptr<int>&&>);
+static_assert(std::is_same_v<decltype(std::declval<Expected<std::unique_ptr<int>>>().value()),
+                             std::unique_ptr<int>&&>);
+static_assert(std::is_same_v<decltype(*std::declval<Expected<std::unique_ptr<int>>&>()),
+                             std::unique_ptr<int>&>);
+static_assert(std::is_same_v<decltype(*std::declval<const Expected<std::unique_ptr<int>>&>()),
+                             const std::unique_ptr<int>&>);
+static_assert(std::is_same_v<decltype(*std::declval<const Expected<std::unique_ptr<int>>>()),
+                             const std::unique_ptr<int>&&>);
+
+Expected<std::unique_ptr<int>> makeOwned(int v) { return std::make_unique<int>(v); }
+
+TEST(Expected, RvalueDereferenceMovesOutAMoveOnlyValue) {
+  Expected<std::unique_ptr<int>> p(std::make_unique<int>(7));
+  ASSERT_TRUE(p.ok());
+  std::unique_ptr<int> owned = std::move(*p);  // did not compile without operator*() &&
+  ASSERT_NE(owned, nullptr);
+  EXPECT_EQ(*owned, 7);
+  EXPECT_EQ(*p, nullptr);  // moved from: the Expected still holds the (empty) value
+  EXPECT_TRUE(p.ok());
+
+  // Straight from a call, as in std::move(*Tracker::create(options)).
+  std::unique_ptr<int> direct = *makeOwned(8);
+  ASSERT_NE(direct, nullptr);
+  EXPECT_EQ(*direct, 8);
+  std::unique_ptr<int> moved = std::move(*makeOwned(9));
+  ASSERT_NE(moved, nullptr);
+  EXPECT_EQ(*moved, 9);
+}
+
+TEST(Expected, RvalueValueOrMovesOut) {
+  std::unique_ptr<int> got = makeOwned(3).valueOr(nullptr);
+  ASSERT_NE(got, nullptr);
+  EXPECT_EQ(*got, 3);
+  Expected<std::unique_ptr<int>> bad = hotrack::notFound("none");
+  EXPECT_EQ(std::move(bad).valueOr(nullptr), nullptr);
+}
+
+// Reading the value of an error is a defined failure in every build type (Release included,
+// where it used to dereference an empty std::optional): the status on stderr, then abort.
+TEST(ExpectedDeathTest, ReadingTheValueOfAnErrorAbortsWithTheStatus) {
+  const char* expected = "hotrack: Expected<T> accessed without a value: not found: no key 'fx'";
+  Expected<std::string> e = hotrack::notFound("no key 'fx'");
+  const Expected<std::string>& c = e;
+  EXPECT_DEATH((void)*e, expected);
+  EXPECT_DEATH((void)*c, expected);
+  EXPECT_DEATH((void)e->size(), expected);
+  EXPECT_DEATH((void)c->size(), expected);
+  EXPECT_DEATH((void)e.value(), expected);
+  EXPECT_DEATH((void)c.value(), expected);
+  EXPECT_DEATH((void)std::string(std::move(e).value()), expected);
+  EXPECT_DEATH((void)std::string(*std::move(e)), expected);
+  Expected<std::unique_ptr<int>> p = hotrack::ioError("cannot read");
+  EXPECT_DEATH((void)std::unique_ptr<int>(std::move(*p)),
+               "accessed without a value: i/o error: cannot read");
+  // What an abort looks like to the process: SIGABRT.
+  EXPECT_EXIT((void)*e, testing::KilledBySignal(SIGABRT), "without a value");
 }
 
 TEST(Expected, ValueOrOnStrings) {

@@ -9,6 +9,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "energy/energy_test_scenes.h"
@@ -229,6 +230,58 @@ TEST(EnergyOptionsValidate, MessagesNameTheField) {
   TouchOptions t;
   t.release_factor = 0.5;
   EXPECT_ERROR_NAMES(t.validate(), "touch.release_factor = 0.5: must be in (1, 10]");
+}
+
+// Every weight and option has a finite upper bound: 1e300 used to be accepted (and overflowed
+// the weighted sum at track()).
+TEST(EnergyOptionsValidate, EveryFieldHasAFiniteUpperBound) {
+  using Field = double EnergyWeights::*;
+  const std::pair<const char*, Field> weights[] = {
+      {"weights.limits", &EnergyWeights::limits},
+      {"weights.temporal", &EnergyWeights::temporal},
+      {"weights.semantic", &EnergyWeights::semantic},
+      {"weights.contact", &EnergyWeights::contact},
+      {"weights.occlusion", &EnergyWeights::occlusion},
+      {"weights.silhouette", &EnergyWeights::silhouette},
+      {"weights.hand_silhouette", &EnergyWeights::hand_silhouette},
+      {"weights.coverage", &EnergyWeights::coverage},
+  };
+  for (const auto& [name, field] : weights) {
+    SCOPED_TRACE(name);
+    EnergyWeights w;
+    w.*field = kMaxEnergyWeight;
+    EXPECT_TRUE(w.validate().ok()) << w.validate().toString();
+    w.*field = 0;
+    EXPECT_TRUE(w.validate().ok()) << w.validate().toString();
+    for (double bad : {1e300, 1.000001e6, std::numeric_limits<double>::max()}) {
+      w.*field = bad;
+      EXPECT_ERROR_NAMES(w.validate(), std::string(name) + " = ");
+      EXPECT_ERROR_NAMES(w.validate(), "must be finite and >= 0, at most 1e6");
+    }
+  }
+  EnergyWeights w;
+  w.occlusion = 1e300;
+  EXPECT_ERROR_NAMES(w.validate(),
+                     "weights.occlusion = 1e+300: must be finite and >= 0, at most 1e6");
+  EXPECT_FALSE(CombinedEnergy::create(EnergyKind::kVal, w).ok());
+
+  EnergyOptions o;
+  o.semantic_cutoff_mm = 1e5;
+  EXPECT_TRUE(o.validate().ok()) << o.validate().toString();
+  o.semantic_cutoff_mm = 1e300;
+  EXPECT_ERROR_NAMES(o.validate(), "energy.semantic_cutoff_mm = 1e+300: must be > 0, at most 1e5");
+  // The others were bounded already; kept so here.
+  const std::pair<const char*, double EnergyOptions::*> options[] = {
+      {"energy.self_overlap_weight", &EnergyOptions::self_overlap_weight},
+      {"energy.object_self_overlap_weight", &EnergyOptions::object_self_overlap_weight},
+      {"energy.coverage_softness_mm", &EnergyOptions::coverage_softness_mm},
+      {"energy.coverage_outlier_mm", &EnergyOptions::coverage_outlier_mm},
+  };
+  for (const auto& [name, field] : options) {
+    EnergyOptions bad;
+    bad.*field = 1e300;
+    EXPECT_ERROR_NAMES(bad.validate(), name);
+  }
 }
 
 TEST_F(EnergyInputsTest, CheckGradientRejectsBadOptionsAndInputs) {

@@ -263,6 +263,9 @@ TEST(PoseTerm, CombinedEnergyAddRejectsBadArguments) {
 }
 
 // ---- A term's own mistakes ----
+//
+// The terms below drop the Status of their bad add calls on purpose ((void)): a failed add is
+// recorded, and what is tested is that the evaluation then fails by itself, naming it.
 
 struct Mistake {
   const char* name;
@@ -284,43 +287,43 @@ TEST(PoseTerm, ATermsMistakesAreErrorsNamingThem) {
        "the value is not finite", false},
       {"keypoint 21",
        [&](const PoseTermView&, PoseTermGradient* g) {
-         if (g) g->addKeypoint(static_cast<HandKeypoint>(21), one);
+         if (g) (void)g->addKeypoint(static_cast<HandKeypoint>(21), one);
          return 1.0;
        },
        "addKeypoint(21): index out of range [0, 21)", true},
       {"hand gaussian 30",
        [&](const PoseTermView&, PoseTermGradient* g) {
-         if (g) g->addHandGaussian(30, one);
+         if (g) (void)g->addHandGaussian(30, one);
          return 1.0;
        },
        "addHandGaussian(30): index out of range [0, 30)", true},
       {"object gaussian -1",
        [&](const PoseTermView&, PoseTermGradient* g) {
-         if (g) g->addObjectGaussian(-1, one);
+         if (g) (void)g->addObjectGaussian(-1, one);
          return 1.0;
        },
        "addObjectGaussian(-1): index out of range", true},
       {"param 32",
        [&](const PoseTermView&, PoseTermGradient* g) {
-         if (g) g->addParam(32, 1.0);
+         if (g) (void)g->addParam(32, 1.0);
          return 1.0;
        },
        "addParam(32): index out of range [0, 32)", true},
       {"nan derivative",
        [&](const PoseTermView&, PoseTermGradient* g) {
-         if (g) g->addParam(3, nan);
+         if (g) (void)g->addParam(3, nan);
          return 1.0;
        },
        "addParam(3): the derivative is not finite", true},
       {"nan keypoint derivative",
        [&](const PoseTermView&, PoseTermGradient* g) {
-         if (g) g->addKeypoint(HandKeypoint::kWrist, Eigen::Vector3d(0, nan, 0));
+         if (g) (void)g->addKeypoint(HandKeypoint::kWrist, Eigen::Vector3d(0, nan, 0));
          return 1.0;
        },
        "addKeypoint(0): the derivative is not finite", true},
       {"nan object point",
        [&](const PoseTermView&, PoseTermGradient* g) {
-         if (g) g->addObjectPoint(Eigen::Vector3d(nan, 0, 0), one);
+         if (g) (void)g->addObjectPoint(Eigen::Vector3d(nan, 0, 0), one);
          return 1.0;
        },
        "addObjectPoint: the point is not finite", true},
@@ -364,7 +367,7 @@ TEST(PoseTerm, AnObjectGaussianOfASceneWithoutObjectIsAnError) {
   BadTerm term([](const PoseTermView& scene, PoseTermGradient* g) {
     EXPECT_FALSE(scene.hasObject());
     EXPECT_TRUE(scene.objectMeans().empty());
-    if (g) g->addObjectGaussian(0, Eigen::Vector3d(1, 0, 0));
+    if (g) (void)g->addObjectGaussian(0, Eigen::Vector3d(1, 0, 0));
     return 0.0;
   });
   double v = 0;
@@ -378,7 +381,8 @@ TEST(PoseTerm, AfterAMistakeTheTermIsUsableAgain) {
   bool fail = true;
   BadTerm term([&](const PoseTermView& scene, PoseTermGradient* g) {
     const Eigen::Vector3d& p = scene.keypoint(HandKeypoint::kWrist);
-    if (g) g->addKeypoint(fail ? static_cast<HandKeypoint>(-1) : HandKeypoint::kWrist, 2.0 * p);
+    const HandKeypoint k = fail ? static_cast<HandKeypoint>(-1) : HandKeypoint::kWrist;
+    if (g) (void)g->addKeypoint(k, 2.0 * p);
     return p.squaredNorm();
   });
   const EnergyInputs in = scene().inputs();

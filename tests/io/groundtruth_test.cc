@@ -1,4 +1,11 @@
 // The point-table CSV (groundtruth.csv and the tracker's output).
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+#include <utility>
+
 #include <gtest/gtest.h>
 #include <hotrack/groundtruth.h>
 
@@ -113,6 +120,39 @@ TEST(PointTable, MissingFileIsNotFound) {
   ASSERT_FALSE(table.ok());
   EXPECT_EQ(table.status().code(), hotrack::StatusCode::kNotFound);
   EXPECT_NE(table.status().message().find("/nonexistent/groundtruth.csv"), std::string::npos);
+}
+
+// A directory opened as a file used to read as "file is empty", and a FIFO blocked the reader.
+TEST(PointTable, ADirectoryFifoOrLinkLoopIsNamedForWhatItIs) {
+  TempDir dir("table_not_a_file");
+  const std::string fifo = dir.file("fifo.csv"), loop = dir.file("loop.csv");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::filesystem::create_symlink("loop.csv", loop);
+  const std::pair<std::string, std::string> cases[] = {
+      {dir.path(), ": is a directory, not a point table file"},
+      {fifo, ": is a FIFO (named pipe), not a regular file"},
+      {loop, ": symbolic link loop"},
+  };
+  for (const auto& [path, expected] : cases) {
+    auto table = hotrack::readPointTable(path);
+    ASSERT_FALSE(table.ok()) << path;
+    EXPECT_EQ(table.status().code(), hotrack::StatusCode::kIoError) << path;
+    EXPECT_NE(table.status().message().find(path + expected), std::string::npos)
+        << table.status().message();
+  }
+}
+
+TEST(PointTable, AnUnreadableFileSaysPermissionDenied) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root reads every file: no permission check to test";
+  TempDir dir("table_unreadable");
+  const std::string path = dir.file("groundtruth.csv");
+  hotrack_test::writeTextFile(path, header() + "\n" + emptyRow(0) + "\n");
+  std::filesystem::permissions(path, std::filesystem::perms::none);
+  auto table = hotrack::readPointTable(path);
+  ASSERT_FALSE(table.ok());
+  EXPECT_EQ(table.status().code(), hotrack::StatusCode::kIoError);
+  EXPECT_NE(table.status().message().find(path + ": permission denied"), std::string::npos)
+      << table.status().message();
 }
 
 TEST(PointTable, WriterRejectsRowsWithMoreExtrasThanColumns) {

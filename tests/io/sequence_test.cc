@@ -1,5 +1,12 @@
 // The sequence reader and writer: round trips, and every malformed sequence rejected by name.
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <string>
 
 #include <gtest/gtest.h>
 #include <hotrack/sequence.h>
@@ -252,6 +259,93 @@ TEST(SequenceWriter, RejectsInconsistentFramesAndUseAfterFinish) {
   EXPECT_EQ((*writer)->write(frame.view()).code(), StatusCode::kFailedPrecondition);
   EXPECT_EQ((*writer)->framesWritten(), 1);
   EXPECT_TRUE(readWholeSequence(dir.path()).ok());
+}
+
+TEST(SequenceReader, UnreadableFilesSayPermissionDenied) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root reads every file: no permission check to test";
+  for (const char* file : {"sequence.yaml", "groundtruth.csv", "depth/000002.png"}) {
+    SCOPED_TRACE(file);
+    TempDir dir("unreadable");
+    ASSERT_TRUE(hotrack_test::writeTestSequence(dir.path()).ok());
+    fs::permissions(dir.file(file), fs::perms::none);
+    const hotrack::Status status = readWholeSequence(dir.path());
+    EXPECT_EQ(status.code(), StatusCode::kIoError);
+    EXPECT_NE(status.message().find(dir.file(file) + ": permission denied"), std::string::npos)
+        << status.message();
+  }
+}
+
+TEST(SequenceReader, ADanglingLinkIsNotFoundAndSaysSo) {
+  TempDir dir("dangling");
+  ASSERT_TRUE(hotrack_test::writeTestSequence(dir.path()).ok());
+  fs::remove(dir.file("sequence.yaml"));
+  fs::create_symlink("elsewhere.yaml", dir.file("sequence.yaml"));
+  const hotrack::Status status = readWholeSequence(dir.path());
+  EXPECT_EQ(status.code(), StatusCode::kNotFound);
+  EXPECT_NE(status.message().find("sequence.yaml: sequence description not found (a symbolic "
+                                  "link to a missing file)"),
+            std::string::npos)
+      << status.message();
+}
+
+// The process's virtual size in bytes (VmSize in /proc/self/status), or 0 if unknown.
+std::uint64_t virtualSizeBytes() {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("VmSize:", 0) == 0) return std::stoull(line.substr(7)) * 1024;
+  return 0;
+}
+
+// A PNG that claims a huge image is refused from its header: reading it must not allocate the
+// image. In a child limited to 256 MiB more address space than it has, the 1.8 GB a decoder
+// would ask for cannot be had (before the header check, the read failed with "cannot decode").
+TEST(SequenceReader, AHugeImageHeaderIsRefusedWithoutAllocatingTheImage) {
+  TempDir dir("huge-header");
+  ASSERT_TRUE(hotrack_test::writeTestSequence(dir.path()).ok());
+  const std::string path = hotrack::sequenceFramePath(dir.path(), "depth", 1);
+  hotrack_test::patchPngSize(path, 30000, 30000, /*fix_crc=*/true);
+  EXPECT_LT(fs::file_size(path), 10000u);
+  auto source = hotrack::ImageSequenceSource::open(dir.path());
+  ASSERT_TRUE(source.ok()) << source.status().toString();
+  hotrack::RgbdFrame frame;
+  const hotrack::Status status = (*source)->read(1, &frame);
+  EXPECT_EQ(status.code(), StatusCode::kParseError);
+  EXPECT_EQ(status.message(), path + ": image is 30000x30000 (PNG header), sequence.yaml says "
+                                     "camera 32x24");
+  EXPECT_TRUE((*source)->read(2, &frame).ok());  // the other frames read as before
+
+#if !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)  // they reserve huge shadows
+  const std::uint64_t size = virtualSizeBytes();
+  if (size == 0) GTEST_SKIP() << "no /proc/self/status: the address-space check is left out";
+  EXPECT_EXIT(
+      {
+        const rlim_t limit = rlim_t(size + (std::uint64_t(256) << 20));
+        struct rlimit bound;  // (no braced initialiser: its comma would split the macro)
+        bound.rlim_cur = limit;
+        bound.rlim_max = limit;
+        if (::setrlimit(RLIMIT_AS, &bound) != 0) std::_Exit(2);
+        const hotrack::Status s = (*source)->read(1, &frame);
+        std::_Exit(s.message().find("(PNG header)") != std::string::npos ? 0 : 1);
+      },
+      testing::ExitedWithCode(0), "");
+#endif
+}
+
+TEST(SequenceInfo, FrameCountAndObjectSizeHaveFiniteRanges) {
+  hotrack::SequenceInfo info = hotrack_test::testSequenceInfo({});
+  info.frames = hotrack::kMaxSequenceFrames;
+  EXPECT_TRUE(info.validate().ok()) << info.validate().toString();
+  info.frames = hotrack::kMaxSequenceFrames + 1;
+  EXPECT_EQ(info.validate().message(), "frames = 100000001: must be 0 to 100000000 (10^8)");
+  info.frames = -1;
+  EXPECT_EQ(info.validate().message(), "frames = -1: must be 0 to 100000000 (10^8)");
+  info = hotrack_test::testSequenceInfo({});
+  info.object.size_mm.z() = hotrack::kMaxObjectSizeMm;
+  EXPECT_TRUE(info.validate().ok()) << info.validate().toString();
+  info.object.size_mm.z() = 1e300;
+  EXPECT_EQ(info.validate().message(),
+            "object.size_mm[2] = 1e+300 for a box: must be a positive length in mm, at most 1e6");
 }
 
 TEST(SequenceWriter, RejectsAnInvalidDescription) {

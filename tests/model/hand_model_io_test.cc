@@ -2,9 +2,14 @@
 // naming the key, and no content (truncated, garbage, empty, deeply nested) crashes the reader.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "hotrack/hand_model.h"
 #include "support/test_support.h"
@@ -61,8 +66,40 @@ TEST(HandModelFile, SaveToAnUnwritablePathFails) {
 TEST(HandModelFile, MissingFileIsNotFound) {
   Expected<HandModel> m = HandModel::load("/nonexistent-dir/hand.yaml");
   EXPECT_EQ(m.status().code(), StatusCode::kNotFound);
-  TempDir dir("hand_model_dir");
-  EXPECT_EQ(HandModel::load(dir.path()).status().code(), StatusCode::kNotFound);
+  EXPECT_NE(m.status().message().find("hand model file not found"), std::string::npos)
+      << m.status().message();
+}
+
+// Something is there but it is no file to read: each says what it is, not "not found".
+TEST(HandModelFile, ADirectoryFifoOrLinkLoopIsNamedForWhatItIs) {
+  TempDir dir("hand_model_not_a_file");
+  const std::string fifo = dir.file("fifo.yaml"), loop = dir.file("loop.yaml");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::filesystem::create_symlink("loop.yaml", loop);
+  const std::pair<std::string, std::string> cases[] = {
+      {dir.path(), ": is a directory, not a hand model file"},
+      {fifo, ": is a FIFO (named pipe), not a regular file"},
+      {loop, ": symbolic link loop"},
+  };
+  for (const auto& [path, expected] : cases) {
+    Expected<HandModel> m = HandModel::load(path);  // a FIFO must not block
+    ASSERT_FALSE(m.ok()) << path;
+    EXPECT_EQ(m.status().code(), StatusCode::kIoError) << path;
+    EXPECT_NE(m.status().message().find(path + expected), std::string::npos)
+        << m.status().message();
+  }
+}
+
+TEST(HandModelFile, AnUnreadableFileSaysPermissionDenied) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root reads every file: no permission check to test";
+  TempDir dir("hand_model_unreadable");
+  const std::string path = dir.file("hand.yaml");
+  ASSERT_TRUE(HandModel().save(path).ok());
+  std::filesystem::permissions(path, std::filesystem::perms::none);
+  Expected<HandModel> m = HandModel::load(path);
+  EXPECT_EQ(m.status().code(), StatusCode::kIoError);
+  EXPECT_NE(m.status().message().find(path + ": permission denied"), std::string::npos)
+      << m.status().message();
 }
 
 struct BrokenFile {
@@ -101,6 +138,21 @@ const BrokenFile kBrokenFiles[] = {
     {"gaussian on an unknown bone", "bone:palm", "bone:forearm",
      "gaussians[0].bone: unknown bone 'forearm'"},
     {"negative sigma", "sigma_mm:11.", "sigma_mm:-11.", "gaussians[0].sigma_mm = -11"},
+    // Finite but absurd values used to load and fail only at track() ("internal error … -nan").
+    {"huge length", "length_mm: 84.", "length_mm: 1e300",
+     "bones[0].length_mm = 1e+300 ('palm'): must be a length in [1, 500] mm"},
+    {"tiny length", "length_mm: 84.", "length_mm: 0.5",
+     "bones[0].length_mm = 0.5 ('palm'): must be a length in [1, 500] mm"},
+    {"huge width", "width_mm: 82.", "width_mm: 1e300",
+     "bones[0].width_mm = 1e+300 ('palm'): must be a width in [1, 500] mm"},
+    {"huge sigma", "sigma_mm:11.", "sigma_mm:1e300",
+     "gaussians[0].sigma_mm = 1e+300: must be a length in [0.1, 200] mm"},
+    {"tiny sigma", "sigma_mm:11.", "sigma_mm:0.01",
+     "gaussians[0].sigma_mm = 0.01: must be a length in [0.1, 200] mm"},
+    {"huge offset", "offset_mm:[ 22., 64., 0. ]", "offset_mm:[ 22., 1e300, 0. ]",
+     "gaussians[0].offset_mm: each coordinate must be within ±500 mm"},
+    {"huge origin", "origin_mm: [ 23., 80., 0. ]", "origin_mm: [ 23., 1e300, 0. ]",
+     "bones[4].origin_mm: each coordinate must be within ±500 mm"},
     {"fingertip on the palm", "fingertip:0", "fingertip:1",
      "gaussians[0].fingertip: only a Gaussian on a distal bone"},
     {"fingertip not 0 or 1", "fingertip:0", "fingertip:2",

@@ -427,6 +427,16 @@ TEST(HandModelSpec, ValidateNamesTheKey) {
        "gaussians[0].part: 'background' is not a hand part"},
       {"infinite offset", [](HandModelSpec* s) { s->gaussians[4].offset_mm.z() = INFINITY; },
        "gaussians[4].offset_mm"},
+      // Finite but out of range: these built a model whose energies were NaN at track().
+      {"bone too long", [](HandModelSpec* s) { s->bones[6].length_mm = 501; },
+       "bones[6].length_mm = 501 ('index_distal'): must be a length in [1, 500] mm"},
+      {"sigma too large", [](HandModelSpec* s) { s->gaussians[3].sigma_mm = 1e300; },
+       "gaussians[3].sigma_mm = 1e+300: must be a length in [0.1, 200] mm"},
+      {"offset too far", [](HandModelSpec* s) { s->gaussians[4].offset_mm.x() = -600; },
+       "gaussians[4].offset_mm: each coordinate must be within ±500 mm"},
+      {"rest rotation of many turns",
+       [](HandModelSpec* s) { s->bones[1].rest_rotation = Eigen::Vector3d(100, 0, 0); },
+       "bones[1].rest_rotation: angle 100 rad: must be at most 2 pi"},
   };
   for (const Case& c : cases) {
     HandModelSpec spec = HandModelSpec::defaults();

@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <cstdint>
+#include <filesystem>
 #include <random>
 #include <string>
 #include <vector>
@@ -117,7 +120,25 @@ TEST(ObjectModelFileTest, MissingFilesAndDirectoriesAreErrorsNamingThePath) {
   EXPECT_NE(m.status().message().find(missing), std::string::npos);
   m = ObjectModel::load(dir.path());
   EXPECT_EQ(m.status().code(), StatusCode::kIoError);
-  EXPECT_NE(m.status().message().find(dir.path()), std::string::npos);
+  EXPECT_NE(m.status().message().find(dir.path() + ": is a directory, not an object model file"),
+            std::string::npos)
+      << m.status().message();
+}
+
+TEST(ObjectModelFileTest, AFifoOrLinkLoopIsNamedForWhatItIs) {
+  TempDir dir("object_io_not_a_file");
+  const std::string fifo = dir.file("fifo.yaml"), loop = dir.file("loop.yaml");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::filesystem::create_symlink("loop.yaml", loop);
+  auto m = ObjectModel::load(fifo);  // must not block waiting for a writer
+  EXPECT_EQ(m.status().code(), StatusCode::kIoError);
+  EXPECT_NE(m.status().message().find(fifo + ": is a FIFO (named pipe), not a regular file"),
+            std::string::npos)
+      << m.status().message();
+  m = ObjectModel::load(loop);
+  EXPECT_EQ(m.status().code(), StatusCode::kIoError);
+  EXPECT_NE(m.status().message().find(loop + ": symbolic link loop"), std::string::npos)
+      << m.status().message();
 }
 
 // A valid box model and a valid points model, written by hand so that each case below can

@@ -7,6 +7,7 @@
 
 #include <stdexcept>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -39,6 +40,37 @@ std::string readTextFile(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+namespace {
+// CRC-32 of PNG chunks, written here independently of the library's (src/io/png_header.cc).
+std::uint32_t crc32(const std::string& bytes) {
+  std::uint32_t table[256];
+  for (std::uint32_t n = 0; n < 256; ++n) {
+    std::uint32_t c = n;
+    for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xedb88320u ^ (c >> 1) : c >> 1;
+    table[n] = c;
+  }
+  std::uint32_t c = 0xffffffffu;
+  for (unsigned char b : bytes) c = table[(c ^ b) & 0xffu] ^ (c >> 8);
+  return c ^ 0xffffffffu;
+}
+
+void putBigEndian32(std::string* bytes, std::size_t at, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) (*bytes)[at + std::size_t(i)] = char((v >> (24 - 8 * i)) & 0xffu);
+}
+}  // namespace
+
+void patchPngSize(const std::string& path, std::uint32_t width, std::uint32_t height,
+                  bool fix_crc) {
+  std::string bytes = readTextFile(path);
+  // Signature (8 bytes), IHDR length (4), "IHDR" (4), width (4), height (4), 5 more bytes, CRC.
+  if (bytes.size() < 33 || bytes.compare(1, 3, "PNG") != 0 || bytes.compare(12, 4, "IHDR") != 0)
+    throw std::runtime_error("patchPngSize: " + path + " is not a PNG");
+  putBigEndian32(&bytes, 16, width);
+  putBigEndian32(&bytes, 20, height);
+  if (fix_crc) putBigEndian32(&bytes, 29, crc32(bytes.substr(12, 17)));
+  writeTextFile(path, bytes);
 }
 
 }  // namespace hotrack_test
@@ -209,6 +241,101 @@ std::vector<BrokenSequenceCase> brokenSequenceCases() {
          writeTextFile(p, bytes.substr(0, bytes.size() / 2));
        },
        "depth/000001.png: cannot decode image"},
+      // The header claims 30000 x 30000 at 16 bits (1.8 GB decoded) in a file of a few hundred
+      // bytes: refused from the header, before anything is decoded or allocated.
+      {"depth_header_claims_huge_image",
+       [](const std::string& d) {
+         patchPngSize(hotrack::sequenceFramePath(d, "depth", 2), 30000, 30000, /*fix_crc=*/true);
+       },
+       "depth/000002.png: image is 30000x30000 (PNG header), sequence.yaml says camera 32x24"},
+      {"labels_header_claims_huge_image",
+       [](const std::string& d) {
+         patchPngSize(hotrack::sequenceFramePath(d, "labels", 1), 32, 30000, /*fix_crc=*/true);
+       },
+       "labels/000001.png: image is 32x30000 (PNG header), sequence.yaml says camera 32x24"},
+      {"depth_header_with_a_wrong_crc",
+       [](const std::string& d) {
+         patchPngSize(hotrack::sequenceFramePath(d, "depth", 0), 30000, 30000, /*fix_crc=*/false);
+       },
+       "depth/000000.png: cannot decode image: the IHDR chunk's CRC does not match"},
+      {"depth_truncated_in_the_header",
+       [](const std::string& d) {
+         const std::string p = hotrack::sequenceFramePath(d, "depth", 3);
+         writeTextFile(p, readTextFile(p).substr(0, 20));
+       },
+       "depth/000003.png: cannot decode image: truncated (20 bytes"},
+      {"color_is_a_jpeg",
+       [](const std::string& d) {
+         std::vector<std::uint8_t> jpeg;
+         cv::imencode(".jpg", cv::Mat(24, 32, CV_8UC3, cv::Scalar(1, 2, 3)), jpeg);
+         writeTextFile(hotrack::sequenceFramePath(d, "color", 2),
+                       std::string(jpeg.begin(), jpeg.end()));
+       },
+       "color/000002.png: cannot decode image: not a PNG file"},
+      {"depth_frame_is_a_directory",
+       [](const std::string& d) {
+         const std::string p = hotrack::sequenceFramePath(d, "depth", 1);
+         fs::remove(p);
+         fs::create_directory(p);
+       },
+       "depth/000001.png: is a directory, not a file"},
+      {"depth_frame_is_a_fifo",
+       [](const std::string& d) {
+         const std::string p = hotrack::sequenceFramePath(d, "depth", 1);
+         fs::remove(p);
+         if (::mkfifo(p.c_str(), 0600) != 0) throw std::runtime_error("mkfifo " + p);
+       },
+       "depth/000001.png: is a FIFO (named pipe), not a regular file"},
+      {"depth_frame_is_a_symlink_loop",
+       [](const std::string& d) {
+         const std::string p = hotrack::sequenceFramePath(d, "depth", 2);
+         fs::remove(p);
+         fs::create_symlink("000002.png", p);
+       },
+       "depth/000002.png: symbolic link loop"},
+      {"color_folder_is_a_file",
+       [](const std::string& d) {
+         fs::remove_all(d + "/color");
+         writeTextFile(d + "/color", "not a folder");
+       },
+       "/color: is not a folder"},
+      {"sequence_yaml_is_a_directory",
+       [=](const std::string& d) {
+         fs::remove(yaml(d));
+         fs::create_directory(yaml(d));
+       },
+       "sequence.yaml: is a directory, not a sequence description"},
+      {"sequence_yaml_is_a_fifo",
+       [=](const std::string& d) {
+         fs::remove(yaml(d));
+         if (::mkfifo(yaml(d).c_str(), 0600) != 0) throw std::runtime_error("mkfifo");
+       },
+       "sequence.yaml: is a FIFO (named pipe), not a regular file"},
+      {"sequence_yaml_is_a_symlink_loop",
+       [=](const std::string& d) {
+         fs::remove(yaml(d));
+         fs::create_symlink("sequence.yaml", yaml(d));
+       },
+       "sequence.yaml: symbolic link loop"},
+      {"groundtruth_is_a_directory",
+       [=](const std::string& d) {
+         fs::remove(gt(d));
+         fs::create_directory(gt(d));
+       },
+       "groundtruth.csv: is a directory, not a ground-truth file"},
+      {"groundtruth_is_a_fifo",
+       [=](const std::string& d) {
+         fs::remove(gt(d));
+         if (::mkfifo(gt(d).c_str(), 0600) != 0) throw std::runtime_error("mkfifo");
+       },
+       "groundtruth.csv: is a FIFO (named pipe), not a regular file"},
+      // 2^31 - 1 fits 32 bits (so the YAML guard passes it) but is no plausible frame count.
+      {"frames_beyond_the_range",
+       [=](const std::string& d) { replaceInFile(yaml(d), "frames: 4", "frames: 2147483647"); },
+       "key 'frames' is 2147483647: must be 0 to 100000000"},
+      {"object_size_beyond_the_range",
+       [=](const std::string& d) { replaceInFile(yaml(d), "60.", "1e300"); },
+       "object.size_mm[0] = 1e+300 for a box: must be a positive length in mm, at most 1e6"},
       {"gap_in_numbering",
        [](const std::string& d) { fs::remove(hotrack::sequenceFramePath(d, "depth", 2)); },
        "depth/000002.png: file not found"},

@@ -1,6 +1,7 @@
 // Helpers shared by the tests: scratch directories and small sequences on disk.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 namespace hotrack_test {
@@ -24,6 +25,12 @@ class TempDir {
 void writeTextFile(const std::string& path, const std::string& text);
 /// The whole content of a text file ("" if it cannot be read).
 std::string readTextFile(const std::string& path);
+
+/// Rewrites the width and height in the IHDR chunk of the PNG file at `path` (the rest of the
+/// file, pixel data included, is left as it was). With fix_crc the chunk's CRC is recomputed, so
+/// that the header is valid and only a size check can refuse it; without, the CRC is stale.
+/// Throws std::runtime_error when the file is not a PNG.
+void patchPngSize(const std::string& path, std::uint32_t width, std::uint32_t height, bool fix_crc);
 
 }  // namespace hotrack_test
 

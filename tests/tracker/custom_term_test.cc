@@ -110,7 +110,8 @@ class WristPull final : public PoseTerm {
     }
     if (shared_->fail) return std::numeric_limits<double>::quiet_NaN();
     const Eigen::Vector3d r = scene.keypoint(HandKeypoint::kWrist) - target_;
-    if (gradient) gradient->addKeypoint(HandKeypoint::kWrist, 2.0 * r);
+    // (void): a failed add is recorded and fails the evaluation by itself (PoseTermGradient).
+    if (gradient) (void)gradient->addKeypoint(HandKeypoint::kWrist, 2.0 * r);
     return r.squaredNorm();
   }
 
@@ -330,7 +331,7 @@ class TipPull final : public PoseTerm {
   const char* name() const override { return "tip_pull"; }
   double energy(const PoseTermView& scene, PoseTermGradient* gradient) override {
     const Eigen::Vector3d r = scene.keypoint(HandKeypoint::kIndexTip) - target_;
-    if (gradient) gradient->addKeypoint(HandKeypoint::kIndexTip, 2.0 * r);
+    if (gradient) (void)gradient->addKeypoint(HandKeypoint::kIndexTip, 2.0 * r);  // as above
     return r.squaredNorm();
   }
 
