@@ -15,8 +15,8 @@ inline namespace HOTRACK_ABI_NAMESPACE {
 struct HOTRACK_EXPORT CameraIntrinsics {
   int width = 0;    ///< image width in pixels; 1 to 8192
   int height = 0;   ///< image height in pixels; 1 to 8192
-  double fx = 0.0;  ///< focal length along x in pixels; > 0
-  double fy = 0.0;  ///< focal length along y in pixels; > 0
+  double fx = 0.0;  ///< focal length along x in pixels; (0, 10^5]
+  double fy = 0.0;  ///< focal length along y in pixels; (0, 10^5]
   double cx = 0.0;  ///< principal point x in pixels; inside [0, width]
   double cy = 0.0;  ///< principal point y in pixels; inside [0, height]
 

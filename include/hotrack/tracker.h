@@ -298,7 +298,8 @@ class HOTRACK_EXPORT Tracker {
   /// two threads, so each gets its own objects; state the objects share must be thread-safe.
   /// The term's value is included in the reported align, label and val energies it joins.
   /// Errors (nothing added, the tracker unchanged and usable): a null factory or one that
-  /// returns null, a weight that is not finite or is < 0, a placement that selects nothing.
+  /// returns null, a weight that is not finite, < 0 or > 10^6 (kMaxEnergyWeight, as every
+  /// weight), a placement that selects nothing.
   /// Weight 0 is accepted and adds nothing. Not while track() runs.
   Status addEnergyTerm(const EnergyTermFactory& factory, double weight,
                        const EnergyTermPlacement& where = {});

@@ -590,6 +590,12 @@ Expected<BenchmarkScript> BenchmarkScript::create(BenchmarkSequence kind, double
     case BenchmarkSequence::kPinch: built = buildPinch(*right, impl.get()); break;
     default: return invalidArgument("unknown benchmark sequence " + std::to_string(int(kind)));
   }
+  if (!built.ok() && hand_scale != handVariation(kind).scale) {
+    // The script's own hand always grasps (anything else is a bug, kInternal); another size
+    // may not, and that is the caller's choice of size.
+    return invalidArgument("hand_scale = " + std::to_string(hand_scale) + ": " +
+                           built.message() + " (0.88 to 1.08 works for every script)");
+  }
   if (!built.ok()) return built;
   if (impl->mirror) {
     for (RenderPlane& plane : impl->planes) plane.normal.x() = -plane.normal.x();

@@ -790,9 +790,9 @@ void Tracker::setPartClassifier(std::shared_ptr<PartClassifier> classifier) {
 Status Tracker::addEnergyTerm(const EnergyTermFactory& factory, double weight,
                               const EnergyTermPlacement& where) {
   if (!factory) return invalidArgument("addEnergyTerm: the factory is empty");
-  if (!(std::isfinite(weight) && weight >= 0.0)) {
+  if (!(std::isfinite(weight) && weight >= 0.0 && weight <= kMaxEnergyWeight)) {
     return invalidArgument("addEnergyTerm: weight = " + std::to_string(weight) +
-                           ": must be finite and >= 0");
+                           ": must be finite and >= 0, at most 1e6 (as every weight)");
   }
   const bool tracking = where.align || where.label || where.val;
   if (!tracking && !where.initialise) {

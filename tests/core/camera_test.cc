@@ -127,6 +127,8 @@ TEST(CameraIntrinsics, ValidateRejectsEachFieldOutOfRangeAndNamesIt) {
       {"fy NaN", [](CameraIntrinsics& c) { c.fy = std::numeric_limits<double>::quiet_NaN(); },
        "camera.fy"},
       {"fy -1", [](CameraIntrinsics& c) { c.fy = -1; }, "camera.fy"},
+      {"fx 1e300", [](CameraIntrinsics& c) { c.fx = 1e300; }, "camera.fx"},
+      {"fy 2e5", [](CameraIntrinsics& c) { c.fy = 2e5; }, "camera.fy"},
       {"cx > width", [](CameraIntrinsics& c) { c.cx = c.width + 0.5; }, "camera.cx"},
       {"cx < 0", [](CameraIntrinsics& c) { c.cx = -0.25; }, "camera.cx"},
       {"cx NaN", [](CameraIntrinsics& c) { c.cx = std::numeric_limits<double>::quiet_NaN(); },

@@ -567,3 +567,16 @@ TEST(SynthGeometry, HsvOfColours) {
   EXPECT_EQ(low[0], 105);
   EXPECT_EQ(high[0], 125);
 }
+
+// synth benchmark --hand-scale: the script's hand at another size, its grasps planned for it; a
+// size a script cannot grasp its object with is the caller's error, naming the scale.
+TEST(BenchmarkScriptScale, AnotherHandSizeOrAnErrorNamingIt) {
+  auto small = hotrack::BenchmarkScript::create(hotrack::BenchmarkSequence::kRigid, 0.9);
+  ASSERT_TRUE(small.ok()) << small.status().toString();
+  EXPECT_NEAR(small->handModel().scale(), 0.9, 1e-12);
+  auto big = hotrack::BenchmarkScript::create(hotrack::BenchmarkSequence::kGrasp2, 1.15);
+  ASSERT_FALSE(big.ok());
+  EXPECT_EQ(big.status().code(), hotrack::StatusCode::kInvalidArgument);
+  EXPECT_NE(big.status().message().find("hand_scale"), std::string::npos) << big.status().message();
+  EXPECT_FALSE(hotrack::BenchmarkScript::create(hotrack::BenchmarkSequence::kRigid, 3.0).ok());
+}

@@ -278,6 +278,7 @@ TEST(CustomTerm, BadArgumentsAreErrorsAndTheTrackerStaysUsable) {
       {"nan weight", tracker->addEnergyTerm(good, nan), "weight = nan"},
       {"infinite weight", tracker->addEnergyTerm(good, std::numeric_limits<double>::infinity()),
        "must be finite and >= 0"},
+      {"weight 1e300", tracker->addEnergyTerm(good, 1e300), "at most 1e6"},
       {"nowhere", tracker->addEnergyTerm(good, 1.0, nowhere), "selects no energy"},
   };
   for (const Case& c : cases) {
