@@ -6,20 +6,17 @@
 
 #include "hotrack/part_classifier.h"
 #include "core/splitmix64.h"
+#include "core/number_text.h"
 
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {
 
 namespace {
 
+using internal::numberText;
+
 constexpr int kFirstHandPart = static_cast<int>(PartLabel::kPalm);
 constexpr int kNumHandParts = static_cast<int>(PartLabel::kLittle) - kFirstHandPart + 1;  // 6
-
-std::string numberText(double v) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%g", v);
-  return text;
-}
 
 // A frame's seed from (seed, frame) without correlation between frames.
 std::uint64_t mix(std::uint64_t x) { return internal::splitMix64(x); }

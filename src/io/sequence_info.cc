@@ -8,6 +8,7 @@
 #include "hotrack/sequence.h"
 #include "io/checked_yaml.h"
 #include "io/file_check.h"
+#include "core/number_text.h"
 
 namespace fs = std::filesystem;
 
@@ -16,11 +17,7 @@ inline namespace HOTRACK_ABI_NAMESPACE {
 
 namespace {
 
-std::string numberText(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
+using internal::numberText;
 
 using internal::YamlReader;
 

@@ -9,11 +9,14 @@
 #include <sstream>
 
 #include "model/hand_model_impl.h"
+#include "core/number_text.h"
 
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {
 
 namespace {
+
+using internal::numberText;
 
 const char* const kDofNames[kHandNumDofs] = {
     "translation_x",      "translation_y",      "translation_z",      "rotation_x",
@@ -31,12 +34,6 @@ const char* const kBoneNames[kHandNumBones] = {
     "middle_middle",  "middle_distal",    "ring_proximal",  "ring_middle",
     "ring_distal",    "little_proximal",  "little_middle",  "little_distal",
 };
-
-std::string numberText(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
 
 std::string boneKey(std::size_t i, const std::string& field) {
   return "bones[" + std::to_string(i) + "]." + field;

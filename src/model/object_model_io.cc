@@ -22,11 +22,14 @@
 #include "io/checked_yaml.h"
 #include "io/file_check.h"
 #include "model/object_fit.h"
+#include "core/number_text.h"
 
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {
 
 namespace {
+
+using internal::numberText;
 
 constexpr int kFormatVersion = 1;
 constexpr const char* kWhat = "hotrack object model file";  // "not a …", "too large for a …"
@@ -119,13 +122,6 @@ class Reader {
   std::string path_;
 };
 
-std::string numberText(double v) {
-  std::ostringstream out;
-  out.precision(17);
-  out << v;
-  return out.str();
-}
-
 bool endsWith(const std::string& s, const std::string& suffix) {
   if (s.size() < suffix.size()) return false;
   std::string tail = s.substr(s.size() - suffix.size());
@@ -176,7 +172,7 @@ Expected<ModelContent> parseModelText(const std::string& text, const std::string
       for (std::size_t i = 0; i < count; ++i) {
         if (!(sizes[i] > 0) || sizes[i] > object_fit::kMaxCoordinateMm)
           return r.error("size_mm[" + std::to_string(i) + "]",
-                         numberText(sizes[i]) + " must be a positive length in mm, at most 1e6");
+                         numberText(sizes[i], 17) + " must be a positive length in mm, at most 1e6");
         spec.size_mm[static_cast<Eigen::Index>(i)] = sizes[i];
       }
       corners = objectCornersLocal(spec);
@@ -228,7 +224,7 @@ Expected<ModelContent> parseModelText(const std::string& text, const std::string
       double sigma = 0;
       HOTRACK_RETURN_IF_ERROR(r.readReal(g["sigma"], key + ".sigma", &sigma));
       if (!(sigma > 0) || sigma > object_fit::kMaxCoordinateMm)
-        return r.error(key + ".sigma", numberText(sigma) + " must be > 0 mm, at most 1e6");
+        return r.error(key + ".sigma", numberText(sigma, 17) + " must be > 0 mm, at most 1e6");
       gaussians[i].mean = *mean;
       gaussians[i].sigma = sigma;
       gaussians[i].weight = 1.0;

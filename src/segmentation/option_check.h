@@ -7,16 +7,11 @@
 #include <string>
 
 #include "hotrack/status.h"
+#include "core/number_text.h"
 
 namespace hotrack::internal {
 
-/// A double as a short text: 30, 0.25, nan, inf.
-inline std::string numberText(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
-
+/// "field = value: rule", the value as numberText (core/number_text.h) writes it.
 inline Status fieldError(const std::string& field, double value, const std::string& rule) {
   return invalidArgument(field + " = " + numberText(value) + ": " + rule);
 }

@@ -15,6 +15,7 @@
 #include "sim/distractors.h"
 #include "sim/scripted_geometry.h"
 #include "sim/synth_random.h"
+#include "core/number_text.h"
 
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {
@@ -26,12 +27,6 @@ constexpr std::uint64_t kTrainingNoiseStream = 0x5452'4149'4E00'0002ull;
 constexpr std::uint64_t kTrainingClutterStream = 0x5452'4149'4E00'0003ull;
 constexpr std::uint64_t kTrainingMeshStream = 0x5452'4149'4E00'0004ull;
 constexpr double kPi = 3.14159265358979323846;
-
-std::string number(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
 
 // Object colours well away from the skin's hue (≈ 11 in OpenCV HSV).
 constexpr std::array<std::array<std::uint8_t, 3>, 5> kObjectColours{{
@@ -147,39 +142,39 @@ Status TrainingSetOptions::validate() const {
   if (count < 1 || count > 10000000)
     return invalidArgument("count = " + std::to_string(count) + ": must be 1 to 10000000");
   if (!(hand_scale_min >= 0.5 && hand_scale_min <= 2))
-    return invalidArgument("hand_scale_min = " + number(hand_scale_min) + ": must be in [0.5, 2]");
+    return invalidArgument("hand_scale_min = " + internal::numberText(hand_scale_min) + ": must be in [0.5, 2]");
   if (!(hand_scale_max >= 0.5 && hand_scale_max <= 2))
-    return invalidArgument("hand_scale_max = " + number(hand_scale_max) + ": must be in [0.5, 2]");
+    return invalidArgument("hand_scale_max = " + internal::numberText(hand_scale_max) + ": must be in [0.5, 2]");
   if (hand_scale_min > hand_scale_max)
-    return invalidArgument("hand_scale_min = " + number(hand_scale_min) +
-                           ": must be <= hand_scale_max = " + number(hand_scale_max));
+    return invalidArgument("hand_scale_min = " + internal::numberText(hand_scale_min) +
+                           ": must be <= hand_scale_max = " + internal::numberText(hand_scale_max));
   if (!(scripted_fraction >= 0 && scripted_fraction <= 1))
-    return invalidArgument("scripted_fraction = " + number(scripted_fraction) +
+    return invalidArgument("scripted_fraction = " + internal::numberText(scripted_fraction) +
                            ": must be in [0, 1]");
   if (!(object_probability >= 0 && object_probability <= 1))
-    return invalidArgument("object_probability = " + number(object_probability) +
+    return invalidArgument("object_probability = " + internal::numberText(object_probability) +
                            ": must be in [0, 1]");
   if (!(hand_mesh_probability >= 0 && hand_mesh_probability <= 1))
-    return invalidArgument("hand_mesh_probability = " + number(hand_mesh_probability) +
+    return invalidArgument("hand_mesh_probability = " + internal::numberText(hand_mesh_probability) +
                            ": must be in [0, 1]");
   if (!(person_probability >= 0 && person_probability <= 1))
-    return invalidArgument("person_probability = " + number(person_probability) +
+    return invalidArgument("person_probability = " + internal::numberText(person_probability) +
                            ": must be in [0, 1]");
   if (!(table_objects_probability >= 0 && table_objects_probability <= 1))
-    return invalidArgument("table_objects_probability = " + number(table_objects_probability) +
+    return invalidArgument("table_objects_probability = " + internal::numberText(table_objects_probability) +
                            ": must be in [0, 1]");
   if (!(table_probability >= 0 && table_probability <= 1))
-    return invalidArgument("table_probability = " + number(table_probability) +
+    return invalidArgument("table_probability = " + internal::numberText(table_probability) +
                            ": must be in [0, 1]");
   if (!(min_distance_mm >= 200 && min_distance_mm <= 1500))
-    return invalidArgument("min_distance_mm = " + number(min_distance_mm) +
+    return invalidArgument("min_distance_mm = " + internal::numberText(min_distance_mm) +
                            ": must be in [200, 1500]");
   if (!(max_distance_mm >= 200 && max_distance_mm <= 1500))
-    return invalidArgument("max_distance_mm = " + number(max_distance_mm) +
+    return invalidArgument("max_distance_mm = " + internal::numberText(max_distance_mm) +
                            ": must be in [200, 1500]");
   if (min_distance_mm > max_distance_mm)
-    return invalidArgument("min_distance_mm = " + number(min_distance_mm) +
-                           ": must be <= max_distance_mm = " + number(max_distance_mm));
+    return invalidArgument("min_distance_mm = " + internal::numberText(min_distance_mm) +
+                           ": must be <= max_distance_mm = " + internal::numberText(max_distance_mm));
   HOTRACK_RETURN_IF_ERROR(camera.validate());
   if (noise) HOTRACK_RETURN_IF_ERROR(noise_options.validate());
   return Status();

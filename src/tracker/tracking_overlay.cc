@@ -1,6 +1,7 @@
 // Pictures of the tracker's result: skeleton, Gaussians and object wireframe over the frame's
 // colour and colourised depth.
 #include "hotrack/tracking_overlay.h"
+#include "core/number_text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +13,8 @@ inline namespace HOTRACK_ABI_NAMESPACE {
 
 namespace {
 
+using internal::numberText;
+
 // Points nearer than this to the camera plane are not drawn (their projection blows up).
 constexpr double kMinDepthMm = 1.0;
 // OpenCV's sub-pixel drawing: coordinates are multiplied by 2^kShift.
@@ -20,12 +23,6 @@ constexpr double kShiftScale = 1 << kShift;
 // Lines are clipped to the picture grown by this margin before they are drawn, so that the
 // integer coordinates OpenCV takes never overflow.
 constexpr double kMarginPx = 64.0;
-
-std::string numberText(double v) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%g", v);
-  return text;
-}
 
 Status intField(const char* field, int value, int lo, int hi) {
   if (value < lo || value > hi)
