@@ -9,6 +9,7 @@
 #include "sim/distractors.h"
 #include "sim/scripted_geometry.h"
 #include "sim/synth_random.h"
+#include "core/number_text.h"
 
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {
@@ -19,12 +20,6 @@ namespace {
 constexpr std::uint64_t kBenchmarkNoiseStream = 0x4245'4E43'484E'0000ull;  // + kind
 constexpr std::uint64_t kBenchmarkClutterStream = 0x4245'4E43'484E'1000ull;  // + kind
 
-std::string number(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
-
 }  // namespace
 
 Status BenchmarkOptions::validate() const {
@@ -32,9 +27,9 @@ Status BenchmarkOptions::validate() const {
     return invalidArgument("frames = " + std::to_string(frames) +
                            ": must be 0 (the script's length) or 1 to 100000");
   if (!std::isfinite(fps) || fps < 1 || fps > 240)
-    return invalidArgument("fps = " + number(fps) + ": must be in [1, 240]");
+    return invalidArgument("fps = " + internal::numberText(fps) + ": must be in [1, 240]");
   if (!(hand_scale == 0.0 || (hand_scale >= 0.5 && hand_scale <= 2.0)))
-    return invalidArgument("hand_scale = " + number(hand_scale) +
+    return invalidArgument("hand_scale = " + internal::numberText(hand_scale) +
                            ": must be 0 (the script's own) or in [0.5, 2]");
   HOTRACK_RETURN_IF_ERROR(camera.validate());
   if (noise) {
