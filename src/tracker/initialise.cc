@@ -39,6 +39,20 @@ PointCloudShape shapeOf(const DataMixture& data) {
   return s;
 }
 
+// The object's extent along its local x, y, z (mm): a box's edges; a cylinder's diameter twice
+// and its height (its axis is its z); a sphere's diameter three times.
+std::array<double, 3> localExtents(const ObjectShapeSpec& shape) {
+  const Eigen::Vector3d size = shape.size_mm;
+  switch (shape.shape) {
+    case ObjectShape::kCylinder:
+      return {size.x(), size.x(), size.y()};
+    case ObjectShape::kSphere:
+      return {size.x(), size.x(), size.x()};
+    default:
+      return {size.x(), size.y(), size.z()};
+  }
+}
+
 Eigen::Matrix3d frameFrom(const Eigen::Vector3d& y_dir, const Eigen::Vector3d& z_hint) {
   const Eigen::Vector3d y = y_dir.normalized();
   Eigen::Vector3d z = z_hint - z_hint.dot(y) * y;
@@ -57,16 +71,9 @@ RigidPose initialObjectPose(const ObjectModel& object, const DataMixture& object
   RigidPose pose;
   const PointCloudShape s = shapeOf(object_data);
   if (!s.valid) return pose;
-  const Eigen::Vector3d size = object.shape().size_mm;
   // The local axes sorted by extent, longest first (a cylinder's axis is its z, its height).
   std::array<int, 3> order = {0, 1, 2};
-  double extent[3] = {size.x(), size.y(), size.z()};
-  if (object.shape().shape == ObjectShape::kCylinder) {
-    extent[0] = extent[1] = size.x();
-    extent[2] = size.y();
-  } else if (object.shape().shape == ObjectShape::kSphere) {
-    extent[0] = extent[1] = extent[2] = size.x();
-  }
+  const std::array<double, 3> extent = localExtents(object.shape());
   std::sort(order.begin(), order.end(), [&](int a, int b) { return extent[a] > extent[b]; });
   Eigen::Matrix3d cam_axes = s.axes;
   // The smallest-variance data axis points along the view; make it face away from the camera.
@@ -326,16 +333,10 @@ constexpr double kStartTurnsAboveRad = 0.2618;
 
 std::array<bool, 3> turnAxes(const ObjectShapeSpec& shape, double min_difference) {
   std::array<bool, 3> allowed = {false, false, false};
-  const Eigen::Vector3d size = shape.size_mm;
-  double extent[3] = {size.x(), size.y(), size.z()};
-  if (shape.shape == ObjectShape::kCylinder) {
-    extent[0] = extent[1] = size.x();
-    extent[2] = size.y();
-  } else if (shape.shape != ObjectShape::kBox) {
-    return allowed;
-  }
+  if (shape.shape != ObjectShape::kBox && shape.shape != ObjectShape::kCylinder) return allowed;
+  const std::array<double, 3> extent = localExtents(shape);
   for (int axis = 0; axis < 3; ++axis) {
-    const double a = extent[(axis + 1) % 3], b = extent[(axis + 2) % 3];
+    const double a = extent[std::size_t((axis + 1) % 3)], b = extent[std::size_t((axis + 2) % 3)];
     allowed[std::size_t(axis)] = std::abs(a - b) >= min_difference * std::max(a, b) && a != b;
   }
   return allowed;

@@ -39,16 +39,21 @@ constexpr double kScaleMinVisibility = 0.5;
 constexpr int kMinArmSamples = 60;
 
 // The share of the kept hand-depth pixels of `roi` whose most likely class is a hand part.
+// The label of a pixel's largest bin (the first of equal ones).
+int largestBin(const float* bins) {
+  int best = 0;
+  for (int k = 1; k < kNumPartLabels; ++k)
+    if (bins[k] > bins[best]) best = k;
+  return best;
+}
+
 double handShare(const float* hand_depth_mm, const PartHistogramView& h, const PixelRect& roi) {
   long kept = 0, hand = 0;
   for (int y = roi.y; y < roi.y + roi.height; ++y) {
     for (int x = roi.x; x < roi.x + roi.width; ++x) {
       const std::size_t i = std::size_t(y) * std::size_t(h.width) + std::size_t(x);
       if (!(hand_depth_mm[i] > 0)) continue;
-      const float* b = h.data + i * kNumPartLabels;
-      int best = 0;
-      for (int k = 1; k < kNumPartLabels; ++k)
-        if (b[k] > b[best]) best = k;
+      const int best = largestBin(h.data + i * kNumPartLabels);
       ++kept;
       hand += best >= int(PartLabel::kPalm) && best <= int(PartLabel::kLittle);
     }
@@ -67,11 +72,7 @@ int armCentroid(const float* hand_depth_mm, const PartHistogramView& h, const Pi
       const std::size_t i = std::size_t(y) * std::size_t(h.width) + std::size_t(x);
       const float z = hand_depth_mm[i];
       if (!(z > 0)) continue;
-      const float* b = h.data + i * kNumPartLabels;
-      int best = 0;
-      for (int k = 1; k < kNumPartLabels; ++k)
-        if (b[k] > b[best]) best = k;
-      if (best != int(PartLabel::kArm)) continue;
+      if (largestBin(h.data + i * kNumPartLabels) != int(PartLabel::kArm)) continue;
       sum += camera.backProject(x, y, z);
       ++count;
     }
@@ -157,7 +158,22 @@ struct Tracker::Impl {
   void fillResult(const ScenePose& pose, TrackResult* result);
   Status measureScale(const ScenePose& best);
   void warmUp();
+  PartClassifierInput classifierInput(const RgbdFrameView& frame) const;
 };
+
+// What the part classifier reads of this frame: the segmented hand depth, its region of
+// interest, the object mask, and the last hand rotation while tracking.
+PartClassifierInput Tracker::Impl::classifierInput(const RgbdFrameView& frame) const {
+  PartClassifierInput in;
+  in.frame = frame;
+  in.hand_depth =
+      DepthMmView{input.segmented().handDepthMm(), options.camera.width, options.camera.height};
+  in.roi = input.segmented().roi();
+  in.object_mask = input.segmented().objectMask();
+  in.camera = options.camera;
+  if (initialised) in.previous_hand_rotation = previous.hand.rotation;
+  return in;
+}
 
 Status Tracker::Impl::build() {
   // The silhouette's buffers for the whole image, so that no frame allocates them.
@@ -344,13 +360,7 @@ void Tracker::Impl::warmUp() {
   const PartHistogramView* hist = nullptr;
   PartHistogramView hist_view;
   if (classifier) {
-    PartClassifierInput in;
-    in.frame = view;
-    in.hand_depth = DepthMmView{input.segmented().handDepthMm(), w, h};
-    in.roi = input.segmented().roi();
-    in.object_mask = input.segmented().objectMask();
-    in.camera = options.camera;
-    if (classifier->classify(in, &histograms).ok()) {
+    if (classifier->classify(classifierInput(view), &histograms).ok()) {
       hist_view = histograms.view();
       hist = &hist_view;
     }
@@ -469,14 +479,8 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
     hist = nullptr;
     if (classifier) {
       t = Clock::now();
-      PartClassifierInput in;
-      in.frame = frame;
-      in.hand_depth = DepthMmView{input.segmented().handDepthMm(), camera.width, camera.height};
-      in.roi = input.segmented().roi();
-      in.object_mask = input.segmented().objectMask();
-      in.camera = camera;
-      if (initialised) in.previous_hand_rotation = previous.hand.rotation;
-      HOTRACK_RETURN_IF_ERROR(classifier->classify(in, &histograms).withContext("classifier"));
+      HOTRACK_RETURN_IF_ERROR(
+          classifier->classify(classifierInput(frame), &histograms).withContext("classifier"));
       hist_view = histograms.view();
       hist = &hist_view;
       result->ms.classify += msSince(t);
