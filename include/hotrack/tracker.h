@@ -112,6 +112,16 @@ enum class PartClassifierChoice { kForest, kNone };
 struct HOTRACK_EXPORT TrackerOptions {
   /// The depth camera; required (validated: size and intrinsics > 0).
   CameraIntrinsics camera;
+  /// The widest image the input stage works on, px: a wider frame is reduced first by the
+  /// smallest whole factor that brings it to this width or less (640×480 → 320×240, 1280×720 →
+  /// 320×180), each reduced pixel one of the frame's (workingCamera()). Results stay in the
+  /// full camera's mm. The paper works at 320×240 and the forests are trained there. On the
+  /// development sequences rendered at 640×480 with distractors a frame costs 6–16 ms median
+  /// instead of 21–87 ms, at about the same error (60 against 56 mm combined, lower on 4 of 6
+  /// sequences); on the SR305 real frames the initialisation from one frame is worse (36 against
+  /// 14 px), docs/accuracy.md 2026-12-25. 0 works at the full resolution. 0 or [64, 8192],
+  /// default 320.
+  int working_width = 320;
   /// The hand tracked, when no model is set with setHandModel: the default model of this side
   /// and scale (scale in [0.3, 3], default 1).
   HandSide hand_side = HandSide::kRight;
@@ -307,6 +317,14 @@ class HOTRACK_EXPORT Tracker {
   const TrackerOptions& options() const;
   const HandModel& handModel() const;
   const ObjectModel& objectModel() const;
+  /// The camera the input stage works at: options().camera, or that camera reduced by a whole
+  /// factor when it is wider than options().working_width. lastInput(), lastPartHistograms()
+  /// and lastVisibility() are at this camera's size.
+  const CameraIntrinsics& workingCamera() const;
+  /// The last frame reduced to workingCamera(), valid until the next track(); an empty view (no
+  /// depth data) when the last frame was not reduced: the frame given to track() was then the
+  /// input stage's own. Its colour is undefined when the frame had none.
+  RgbdFrameView lastReducedFrame() const;
   /// The last frame's inputs, for debugging and drawing: segmentation and data mixtures.
   const InputPipeline& lastInput() const;
   /// The last frame's part histograms (size 0 without a classifier).

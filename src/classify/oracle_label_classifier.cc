@@ -1,5 +1,6 @@
 // The oracle classifier: the sequence's own label images as per-pixel part histograms,
 // optionally softened and corrupted for ablations of classifier quality.
+#include <algorithm>
 #include <cstdio>
 #include <random>
 #include <string>
@@ -78,7 +79,10 @@ Status OracleLabelClassifier::classify(const PartClassifierInput& input, PartHis
   const int width = input.camera.width, height = input.camera.height;
   out->reset(width, height);
   const CameraIntrinsics& sequence_camera = source_->info().camera;
-  if (width != sequence_camera.width || height != sequence_camera.height)
+  // A tracker at a working resolution (TrackerOptions::working_width) reduces the sequence's
+  // frames by a whole factor k: its pixel (x, y) is the sequence's (k·x, k·y).
+  const int k = std::max(1, sequence_camera.width / std::max(width, 1));
+  if (sequence_camera.width / k != width || sequence_camera.height / k != height)
     return invalidArgument("oracle classifier: the frame is " + sizeText(width, height) +
                            " but the sequence " + source_->directory() + " is " +
                            sizeText(sequence_camera.width, sequence_camera.height));
@@ -100,7 +104,13 @@ Status OracleLabelClassifier::classify(const PartClassifierInput& input, PartHis
     for (int x = roi.x; x < roi.x + roi.width; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * width + x;
       if (!(input.hand_depth.data[i] > 0.0f)) continue;
-      int label = labels_[i];
+      const std::size_t seq_w = static_cast<std::size_t>(sequence_camera.width);
+      int label = labels_[static_cast<std::size_t>(k * y) * seq_w + std::size_t(k * x)];
+      // The reduced pixel may be another of its k×k block (the first with depth): the block's
+      // first labelled pixel then.
+      for (int b = 0; b < k * k && label == int(PartLabel::kBackground); ++b)
+        label = labels_[static_cast<std::size_t>(k * y + b / k) * seq_w +
+                        std::size_t(k * x + b % k)];
       if (flip && uniform(engine) < options_.flip_fraction) label = wrongHandPart(label, engine);
       float* pixel = bins + i * kNumPartLabels;
       if (off > 0.0f)

@@ -50,6 +50,7 @@ struct TrackCliOptions {
   bool no_contact = false;
   bool no_object_turns = false;
   double object_turn_min_difference = -1;  // < 0: the library's default
+  int working_width = -1;                  // < 0: the library's default
   std::string hand_scale;                  // empty: sequence.yaml's, estimated when absent
   bool keep_plane = false;
   bool no_hand_region = false;
@@ -203,6 +204,7 @@ hotrack::Status applyFlags(const TrackCliOptions& o, hotrack::TrackerOptions* op
   }
   if (o.object_turn_min_difference >= 0)
     options->object_turn_min_difference = o.object_turn_min_difference;
+  if (o.working_width >= 0) options->working_width = o.working_width;
   if (o.keep_plane) options->input.plane.enabled = false;
   if (o.no_hand_region) options->input.hand_region.enabled = false;
   if (o.no_temporal) options->weights.temporal = 0;
@@ -380,13 +382,16 @@ int run(const TrackCliOptions& o) {
         // What the input stage kept: the hand found, layer one's arm, the object, the rest.
         const hotrack::PartHistograms& hist = (*tracker)->lastPartHistograms();
         const hotrack::PartHistogramView hist_view = hist.view();
+        // At the working resolution: the input stage's own frame and camera.
+        const hotrack::RgbdFrameView reduced = (*tracker)->lastReducedFrame();
+        const hotrack::CameraIntrinsics& working = (*tracker)->workingCamera();
         status = (*tracker)->lastInput().regionClasses(
-            frame.view(), hist.width() > 0 ? &hist_view : nullptr, &region_classes);
+            reduced.depth.data != nullptr ? reduced : frame.view(),
+            hist.width() > 0 ? &hist_view : nullptr, &region_classes);
         cv::Mat regions;
         if (status.ok()) {
-          auto drawn = hotrack::drawInputRegions(region_classes, info.camera.width,
-                                                 info.camera.height,
-                                                 (*tracker)->lastInput().handRegion(), info.camera);
+          auto drawn = hotrack::drawInputRegions(region_classes, working.width, working.height,
+                                                 (*tracker)->lastInput().handRegion(), working);
           if (!drawn) return fail(drawn.status().withContext("input overlay of frame " +
                                                              std::to_string(i)));
           regions = *drawn;
@@ -508,6 +513,9 @@ Command addTrackCommand(CLI::App& app) {
                   "Quarter turns only about axes whose exchanged edges differ by at least this "
                   "share, 0 to 1 (default 0.2; 0: every turn but symmetries)")
       ->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--working-width", o->working_width,
+                  "The widest image the input stage works on, px: wider frames are reduced by a "
+                  "whole factor first (default 320; 0: the full resolution)");
   sub->add_flag("--no-temporal", o->no_temporal, "Ablation: w_t = 0");
   sub->add_flag("--no-hand-region", o->no_hand_region,
                 "Ablation: keep every pixel of the depth cut (torso, table, clutter) instead of "

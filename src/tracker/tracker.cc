@@ -16,6 +16,7 @@
 #include "tracker/scale_estimate.h"
 #include "tracker/proposal_worker.h"
 #include "tracker/silhouette.h"
+#include "tracker/working_resolution.h"
 
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {
@@ -47,18 +48,36 @@ int largestBin(const float* bins) {
   return best;
 }
 
-double handShare(const float* hand_depth_mm, const PartHistogramView& h, const PixelRect& roi) {
+// What the classifier calls hand among the kept hand-depth pixels of `roi`: their share, and
+// their area on the surface (mm², a pixel at depth z covering z²/(fx·fy)), so that candidates
+// compare alike at any resolution.
+struct HandAmount {
+  double share = -1;     // −1: no hand data
+  double area_mm2 = -1;
+};
+
+HandAmount handAmount(const float* hand_depth_mm, const PartHistogramView& h, const PixelRect& roi,
+                      const CameraIntrinsics& camera) {
   long kept = 0, hand = 0;
+  double area = 0;
+  const double per_mm2 = 1.0 / (camera.fx * camera.fy);
   for (int y = roi.y; y < roi.y + roi.height; ++y) {
     for (int x = roi.x; x < roi.x + roi.width; ++x) {
       const std::size_t i = std::size_t(y) * std::size_t(h.width) + std::size_t(x);
-      if (!(hand_depth_mm[i] > 0)) continue;
+      const float z = hand_depth_mm[i];
+      if (!(z > 0)) continue;
       const int best = largestBin(h.data + i * kNumPartLabels);
       ++kept;
-      hand += best >= int(PartLabel::kPalm) && best <= int(PartLabel::kLittle);
+      if (best >= int(PartLabel::kPalm) && best <= int(PartLabel::kLittle)) {
+        ++hand;
+        area += double(z) * double(z) * per_mm2;
+      }
     }
   }
-  return kept ? double(hand) / double(kept) : 0.0;
+  HandAmount a;
+  a.share = kept ? double(hand) / double(kept) : 0.0;
+  a.area_mm2 = area;
+  return a;
 }
 
 // The 3-D centroid of the kept pixels the classifier calls arm (arm the largest bin); the
@@ -125,6 +144,13 @@ struct Tracker::Impl {
   ObjectModel object_model;
   std::shared_ptr<PartClassifier> classifier;
 
+  // The camera the input stage works at (options.camera reduced by working_width) and the
+  // reduced copy of the frame, sized in build() so that no frame allocates it.
+  CameraIntrinsics camera;
+  int reduction = 1;
+  RgbdFrame reduced;
+  bool last_reduced = false;
+
   InputPipeline input;
   PartHistograms histograms;
   VisibilityMap visibility;
@@ -167,17 +193,20 @@ PartClassifierInput Tracker::Impl::classifierInput(const RgbdFrameView& frame) c
   PartClassifierInput in;
   in.frame = frame;
   in.hand_depth =
-      DepthMmView{input.segmented().handDepthMm(), options.camera.width, options.camera.height};
+      DepthMmView{input.segmented().handDepthMm(), camera.width, camera.height};
   in.roi = input.segmented().roi();
   in.object_mask = input.segmented().objectMask();
-  in.camera = options.camera;
+  in.camera = camera;
   if (initialised) in.previous_hand_rotation = previous.hand.rotation;
   return in;
 }
 
 Status Tracker::Impl::build() {
+  reduction = internal::reductionFactor(options.camera, options.working_width);
+  camera = internal::reducedCamera(options.camera, reduction);
+  if (reduction > 1) reduced.resize(camera.width, camera.height, true);
   // The silhouette's buffers for the whole image, so that no frame allocates them.
-  const std::size_t pixels = std::size_t(options.camera.width) * std::size_t(options.camera.height);
+  const std::size_t pixels = std::size_t(camera.width) * std::size_t(camera.height);
   silhouette.reserve(pixels);
   silhouette_scratch.reserve(2 * pixels);
   for (int k = 0; k < 2; ++k) {
@@ -225,7 +254,7 @@ void Tracker::Impl::fillInitWorkspace(internal::InitWorkspace* ws, double self_o
   ws->object_model = has_object ? &object_model : nullptr;
   ws->hand_data = &input.handMixture();
   ws->object_data = has_object ? &input.objectMixture() : nullptr;
-  ws->camera = options.camera;
+  ws->camera = camera;
   ws->visibility_options = options.visibility;
   ws->data_self_overlap = self_overlap;
   ws->search_energy = init_search.get();
@@ -342,7 +371,7 @@ void Tracker::Impl::fillResult(const ScenePose& pose, TrackResult* result) {
 // §3). Only the input stage's buffers are touched; the tracker's history is not. Its outcome
 // does not matter (an error here is an error of the next frame too, and is reported there).
 void Tracker::Impl::warmUp() {
-  const int w = options.camera.width, h = options.camera.height;
+  const int w = camera.width, h = camera.height;
   RgbdFrame frame;
   frame.resize(w, h, true);
   std::uint16_t* depth = frame.depthData();
@@ -356,7 +385,7 @@ void Tracker::Impl::warmUp() {
   }
   std::fill_n(frame.colorData(), std::size_t(w) * std::size_t(h) * 3, std::uint8_t(128));
   const RgbdFrameView view = frame.view();
-  if (!input.segment(view, options.camera, options.input, HandRegionHint()).ok()) return;
+  if (!input.segment(view, camera, options.input, HandRegionHint()).ok()) return;
   const PartHistogramView* hist = nullptr;
   PartHistogramView hist_view;
   if (classifier) {
@@ -433,15 +462,25 @@ Status Tracker::Impl::measureScale(const ScenePose& best) {
   return Status();
 }
 
-Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result) {
+Status Tracker::Impl::trackFrame(const RgbdFrameView& full_frame, TrackResult* result) {
   const Clock::time_point start = Clock::now();
   result->ms = StageTimes();
-  result->frame_index = frame.index;
+  result->frame_index = full_frame.index;
   result->proposals = {};
   result->touches = 0;
   result->object_turned = false;
-  const CameraIntrinsics& camera = options.camera;
-  HOTRACK_RETURN_IF_ERROR(frame.validate(camera.width, camera.height).withContext("frame"));
+  HOTRACK_RETURN_IF_ERROR(full_frame.validate(options.camera.width, options.camera.height)
+                              .withContext("frame"));
+  // Reduced to the working resolution (part of the segment stage's time).
+  const Clock::time_point reduce_start = Clock::now();
+  RgbdFrameView frame = full_frame;
+  last_reduced = reduction > 1;
+  if (last_reduced) {
+    internal::reduceFrame(full_frame, reduction, &reduced);
+    frame = reduced.view();
+    if (full_frame.color.empty()) frame.color = ColorImageView();
+  }
+  result->ms.segment += msSince(reduce_start);
 
   // 1–2: depth cut, colour segmentation of the object, the hand found (from its last centre
   // while tracking).
@@ -465,11 +504,12 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
                               : nullptr);
   const PartHistogramView* hist = nullptr;
   PartHistogramView hist_view;
-  // A candidate found from the frame alone that holds no hand (a box on the table that the
-  // labels call background), or that the classifier calls mostly not hand (under
-  // kMinHandShare of its pixels: a fruit in front of the hand), is passed over and the frame
-  // searched again, up to kCandidateRetries times; when none is hand-like, the most hand-like
-  // one that has hand data is taken.
+  // A candidate found from the frame alone that the classifier calls mostly not hand (under
+  // kMinHandShare of its pixels: a fruit in front of the hand, a box on the table) is passed
+  // over and the frame searched again, up to kCandidateRetries times; of the candidates tried,
+  // the one with the largest area called hand is kept. Not the first with a hand-like share:
+  // at 320×240 a real hand called hand on 49 % of its pixels was passed over for a 416-pixel
+  // blob at 69 % (SR305, frame 230536/90, 25.7 → 412 px).
   Status built;
   auto runAttempt = [&]() -> Status {
     HOTRACK_RETURN_IF_ERROR(input.segment(frame, camera, options.input, hint));
@@ -492,27 +532,31 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& frame, TrackResult* result
     result->ms.mixture += msSince(t);
     return Status();
   };
-  // The last attempt's hand share: −1 without hand data, 1 without a classifier.
-  auto attemptShare = [&]() {
-    if (!built.ok() || input.handMixture().size() < options.init.min_hand_gaussians) return -1.0;
-    if (hist == nullptr) return 1.0;
-    return handShare(input.segmented().handDepthMm(), *hist, input.segmented().roi());
+  // The last attempt's amount of hand: share −1 without hand data, 1 without a classifier.
+  auto attemptAmount = [&]() {
+    HandAmount a;
+    if (!built.ok() || input.handMixture().size() < options.init.min_hand_gaussians) return a;
+    if (hist == nullptr) return HandAmount{1.0, 1.0};
+    return handAmount(input.segmented().handDepthMm(), *hist, input.segmented().roi(), camera);
   };
-  double best_share = -1;
+  HandAmount best_amount, last;
   std::size_t best_exclusions = 0;
   for (int attempt = 0;; ++attempt) {
     HOTRACK_RETURN_IF_ERROR(runAttempt());
     const HandRegion& region = input.handRegion();
-    const double share = attemptShare();
+    last = attemptAmount();
     const bool searching = region.found && !region.from_hint &&
                            options.input.hand_region.enabled;
-    if (!searching || share >= kMinHandShare) break;
-    if (share > best_share) best_share = share, best_exclusions = hint.excluded_centres_mm.size();
+    if (!searching || (attempt == 0 && last.share >= kMinHandShare)) break;
+    if (last.area_mm2 > best_amount.area_mm2) {
+      best_amount = last;
+      best_exclusions = hint.excluded_centres_mm.size();
+    }
     if (attempt >= kCandidateRetries) break;
     hint.excluded_centres_mm.push_back(region.centre_mm);
     t = Clock::now();
   }
-  if (best_share >= 0 && attemptShare() < best_share) {  // back to the most hand-like one
+  if (best_amount.area_mm2 > last.area_mm2) {  // back to the candidate with the most hand
     hint.excluded_centres_mm.resize(best_exclusions);
     t = Clock::now();
     HOTRACK_RETURN_IF_ERROR(runAttempt());
@@ -833,6 +877,12 @@ const TrackerOptions& Tracker::options() const { return impl_->options; }
 const HandModel& Tracker::handModel() const { return impl_->hand_model; }
 const ObjectModel& Tracker::objectModel() const { return impl_->object_model; }
 const InputPipeline& Tracker::lastInput() const { return impl_->input; }
+const CameraIntrinsics& Tracker::workingCamera() const { return impl_->camera; }
+RgbdFrameView Tracker::lastReducedFrame() const {
+  if (!impl_->last_reduced) return RgbdFrameView();
+  RgbdFrameView v = impl_->reduced.view();
+  return v;
+}
 const VisibilityMap& Tracker::lastVisibility() const { return impl_->visibility; }
 const PartHistograms& Tracker::lastPartHistograms() const { return impl_->histograms; }
 

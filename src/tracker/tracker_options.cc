@@ -3,6 +3,7 @@
 
 #include "hotrack/tracker.h"
 #include "segmentation/option_check.h"
+#include "tracker/working_resolution.h"
 
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {
@@ -39,6 +40,17 @@ Status InitOptions::validate() const {
 
 Status TrackerOptions::validate() const {
   HOTRACK_RETURN_IF_ERROR(camera.validate().withContext("tracker.camera"));
+  if (working_width != 0 && (working_width < 64 || working_width > 8192)) {
+    return fieldError("tracker.working_width", working_width,
+                      "must be 0 (full resolution) or 64 to 8192");
+  }
+  const Status working = internal::reducedCamera(
+                             camera, internal::reductionFactor(camera, working_width))
+                             .validate();
+  if (!working.ok()) {
+    return fieldError("tracker.working_width", working_width,
+                      "the camera reduced to it is invalid: " + working.message());
+  }
   if (!(hand_scale >= 0.3 && hand_scale <= 3.0)) {
     return fieldError("tracker.hand_scale", hand_scale, "must be in [0.3, 3]");
   }

@@ -16,16 +16,20 @@ namespace {
 // "Real frames"): the bound below is today's figure with a margin, so that the test catches a
 // regression of the input stage and is tightened as the tracker gets there.
 constexpr double kGoalPx = 10.0;
-constexpr double kBoundPx = 30.0;  // 20.1 px on 2026-12-24 (80.4 px without hand finding)
 
-TEST(TrackerOnRealFrames, Sr305InitialisationFromEachFrameAlone) {
-  const auto frames = hotrack_test::loadSr305(std::string(HOTRACK_TEST_SOURCE_DIR) +
-                                              "/tests/data/sr305");
+// The frames are 640×480. With the defaults the tracker works at 320×240 (working_width); at the
+// full resolution the same frames gave 14.0 px (10 of 19 within the goal), at 320×240 36.4 px
+// (4 of 19) on 2026-12-25: the loss is real (22–36 px over other ways of sampling the reduced
+// pixels and 6–12 hypotheses, never under 19 px) and not understood yet (docs/accuracy.md).
+void initialiseEachFrame(int working_width, double bound_px) {
+  const auto frames =
+      hotrack_test::loadSr305(std::string(HOTRACK_TEST_SOURCE_DIR) + "/tests/data/sr305");
   ASSERT_EQ(frames.size(), 19u);
   double sum = 0, sum_unnamed = 0;
   int count = 0, within_goal = 0;
   for (const auto& f : frames) {
     hotrack::TrackerOptions options = hotrack::TrackerOptions::forSequence(f.info);
+    if (working_width >= 0) options.working_width = working_width;
     auto tracker = hotrack::Tracker::create(options);
     ASSERT_TRUE(tracker.ok()) << tracker.status().toString();
     hotrack::TrackResult result;
@@ -35,7 +39,8 @@ TEST(TrackerOnRealFrames, Sr305InitialisationFromEachFrameAlone) {
     double frame_sum = 0, frame_unnamed = 0;
     int frame_count = 0;
     std::array<Eigen::Vector2d, 5> px;
-    for (int k = 0; k < 5; ++k) px[std::size_t(k)] = f.info.camera.project(result.fingertips[std::size_t(k)]);
+    for (int k = 0; k < 5; ++k)
+      px[std::size_t(k)] = f.info.camera.project(result.fingertips[std::size_t(k)]);
     for (int k = 0; k < 5; ++k) {
       const auto& t = f.tips[std::size_t(k)];
       if (!t) continue;
@@ -56,10 +61,22 @@ TEST(TrackerOnRealFrames, Sr305InitialisationFromEachFrameAlone) {
     ++count;
   }
   const double mean = sum / count;
-  std::printf("sr305: fingertips %.1f px on average over %d frames (nearest tracked tip %.1f px); "
-              "%d frame(s) within the %.0f px goal\n",
-              mean, count, sum_unnamed / count, within_goal, kGoalPx);
-  EXPECT_LE(mean, kBoundPx);
+  std::printf(
+      "sr305, working width %s: fingertips %.1f px on average over %d frames (nearest "
+      "tracked tip %.1f px); "
+      "%d frame(s) within the %.0f px goal\n",
+      working_width < 0 ? "default" : std::to_string(working_width).c_str(), mean, count,
+      sum_unnamed / count, within_goal, kGoalPx);
+  EXPECT_LE(mean, bound_px);
+}
+
+TEST(TrackerOnRealFrames, Sr305InitialisationFromEachFrameAloneAtFullResolution) {
+  initialiseEachFrame(
+      0, 30.0);  // 14.0 px on 2026-12-25 (20.1 px on 12-24, 80.4 px without hand finding)
+}
+
+TEST(TrackerOnRealFrames, Sr305InitialisationFromEachFrameAloneWithTheDefaults) {
+  initialiseEachFrame(-1, 45.0);  // 36.4 px on 2026-12-25, at 320×240
 }
 
 }  // namespace
