@@ -87,6 +87,23 @@ struct HOTRACK_EXPORT HandRegionOptions {
   /// sequences (10.98 mm) or SR305 (20.0 px) and keeps more clutter in the distractor scenes
   /// (docs/accuracy.md); it is for a layer one trained to reject such clutter.
   bool score_by_classifier = false;
+  /// Added to a frame-alone candidate's score when object-coloured pixels of at least
+  /// min_object_area_mm2 lie within a hand length of its extremity (the hand holds or touches
+  /// the object: the tracker follows a hand manipulating one); the tracker then also keeps the
+  /// candidate whatever layer one says of it. 0 to 10, default 1 (a score point is what a
+  /// candidate e times too large or too small loses by its area). On the development
+  /// sequences with distractors, a box on the table had taken the place of the hand holding the
+  /// object: with 1 the combined error falls from 56.6 to 43.6 mm (640×480, seed 31) and from
+  /// 56.4 to 38.2 mm (WebXR mesh), 14.9 mm unchanged without distractors; 2 gives the same;
+  /// SR305 unchanged (docs/accuracy.md, 2026-12-25).
+  double held_object_bonus = 1.0;
+  /// Added to a frame-alone candidate's score when an arm leads to it: its walk starts at the
+  /// image's border or where the component goes on deeper, and runs longer than
+  /// hand_length_mm (a ball or a box on the table has no arm). 0 to 10, default 0: with 1 a
+  /// ball on the table no longer takes the hand's place in a generated scene (Grasp1 at
+  /// 640×480, 173 → 19 mm), but on the SR305 frames, where the hand held up before the torso
+  /// leaves no root, pieces of the torso won (36 → 73 px at 320×240).
+  double arm_bonus = 0.0;
 
   /// ok, or an error naming the field ("hand_region.depth_jump_mm = 0: must be 1 to 500").
   Status validate() const;
@@ -128,6 +145,10 @@ struct HOTRACK_EXPORT HandRegion {
   int candidates = 0;     ///< of them, candidates scored
   bool from_hint = false; ///< the hint's component was taken
   double score = 0;       ///< the chosen candidate's score (higher is better; 0 with a hint)
+  /// Object-coloured area within a hand length of the chosen frame-alone candidate's extremity,
+  /// mm²: the hand holds or touches the object (held_object_bonus). 0 with a hint and under
+  /// min_object_area_mm2.
+  double held_object_mm2 = 0;
 };
 
 /// How hand-like pixels look to a per-pixel classifier, for scoring hand candidates by more

@@ -47,9 +47,20 @@ enum class ProposalMode {
 
 /// How the tracker starts (first frame, after a loss) from the frame alone.
 struct HOTRACK_EXPORT InitOptions {
-  /// Hand orientations tried around the data's principal axis; 1 to 64, default 8.
+  /// Hypotheses tried: hand orientations (the frame the part labels give, turned a little
+  /// about each axis and mirrored; the arm's direction; the data's principal axes, both palm
+  /// orientations) each open and half curled; 1 to 64, default 8.
   int hypotheses = 8;
-  /// Optimiser iterations per hypothesis before the best is kept; 1 to 1000, default 30.
+  /// Optimiser iterations each hypothesis gets first, before they are ranked by E_val; 0 to
+  /// 1000, default 0. 0: no screening, every hypothesis gets `iterations`. Measured worse so
+  /// far (tests/tracker/init_orientation_test.cc: 32 hypotheses screened at 10 iterations with
+  /// 4 finalists against 8 unscreened, the forests on a hand seen from its back: 41 against
+  /// 36 mm; the brief E_val ranks wrong minima first), hence off.
+  int screen_iterations = 0;
+  /// With screening, the best this many get `iterations` more; 1 to 64, default 4.
+  int finalists = 4;
+  /// Optimiser iterations per hypothesis (per finalist with screening) before the best is
+  /// kept; 1 to 1000, default 30.
   int iterations = 30;
   /// Iterations of the best hypothesis afterwards; 0 to 1000, default 60.
   int refine_iterations = 60;

@@ -51,6 +51,8 @@ struct TrackCliOptions {
   bool no_object_turns = false;
   double object_turn_min_difference = -1;  // < 0: the library's default
   int working_width = -1;                  // < 0: the library's default
+  double held_object_bonus = -1;           // < 0: the library's default
+  double arm_bonus = -1;                   // < 0: the library's default
   std::string hand_scale;                  // empty: sequence.yaml's, estimated when absent
   bool keep_plane = false;
   bool no_hand_region = false;
@@ -205,6 +207,8 @@ hotrack::Status applyFlags(const TrackCliOptions& o, hotrack::TrackerOptions* op
   if (o.object_turn_min_difference >= 0)
     options->object_turn_min_difference = o.object_turn_min_difference;
   if (o.working_width >= 0) options->working_width = o.working_width;
+  if (o.held_object_bonus >= 0) options->input.hand_region.held_object_bonus = o.held_object_bonus;
+  if (o.arm_bonus >= 0) options->input.hand_region.arm_bonus = o.arm_bonus;
   if (o.keep_plane) options->input.plane.enabled = false;
   if (o.no_hand_region) options->input.hand_region.enabled = false;
   if (o.no_temporal) options->weights.temporal = 0;
@@ -516,6 +520,13 @@ Command addTrackCommand(CLI::App& app) {
   sub->add_option("--working-width", o->working_width,
                   "The widest image the input stage works on, px: wider frames are reduced by a "
                   "whole factor first (default 320; 0: the full resolution)");
+  sub->add_option("--held-object-bonus", o->held_object_bonus,
+                  "Score added to a frame-alone hand candidate that holds object-coloured "
+                  "pixels, 0 to 10")
+      ->check(CLI::Range(0.0, 10.0));
+  sub->add_option("--arm-bonus", o->arm_bonus,
+                  "Score added to a frame-alone hand candidate an arm leads to, 0 to 10")
+      ->check(CLI::Range(0.0, 10.0));
   sub->add_flag("--no-temporal", o->no_temporal, "Ablation: w_t = 0");
   sub->add_flag("--no-hand-region", o->no_hand_region,
                 "Ablation: keep every pixel of the depth cut (torso, table, clutter) instead of "

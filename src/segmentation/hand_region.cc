@@ -42,6 +42,9 @@ Status HandRegionOptions::validate() const {
   HOTRACK_RETURN_IF_ERROR(checkRange("hand_region.hint_reach_mm", hint_reach_mm, 1, 2000));
   HOTRACK_RETURN_IF_ERROR(
       checkRange("hand_region.min_object_area_mm2", min_object_area_mm2, 0, 1e6));
+  HOTRACK_RETURN_IF_ERROR(
+      checkRange("hand_region.held_object_bonus", held_object_bonus, 0, 10));
+  HOTRACK_RETURN_IF_ERROR(checkRange("hand_region.arm_bonus", arm_bonus, 0, 10));
   return internal::checkIntRange("hand_region.max_candidates", max_candidates, 1, 16);
 }
 
@@ -222,7 +225,7 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
     });
     if (int(order_.size()) > options.max_candidates) order_.resize(options.max_candidates);
     std::fill_n(walk_mm_.begin(), n, -1.0f);
-    double best_score = -std::numeric_limits<double>::max();
+    double best_score = -std::numeric_limits<double>::max(), best_object_area = 0;
     const double global_near = order_.empty() ? 0.0 : components_[order_[0]].near_mm;
     for (int c : order_) {
       const float slice_far = components_[c].near_mm + float(slice_depth);
@@ -284,7 +287,7 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
       }
       const double tip_r2 = hand_length * hand_length;
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      double count = 0, area = 0;
+      double count = 0, area = 0, object_area = 0;
       // Every stride-th extremity pixel goes to the likelihood: at most about kLikelihoodSamples.
       const int stride = std::max(1, components_[c].pixels / kLikelihoodSamples);
       sample_xs_.clear(), sample_ys_.clear();
@@ -293,7 +296,10 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
         const float d = depthAt(i);
         if (d > slice_far || (rooted && !(walk_mm_[i] >= from))) continue;
         if (rooted && (point(i, d) - tip).squaredNorm() > tip_r2) continue;
-        if (!isHand(i)) continue;  // the object is walked through, not counted as hand
+        if (!isHand(i)) {  // the object is walked through, not counted as hand
+          object_area += double(d) * d * inv_fx * inv_fy;
+          continue;
+        }
         sum += point(i, d);
         if (likelihood_ != nullptr && int(count) % stride == 0) {
           int x = 0, y = 0;
@@ -316,6 +322,8 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
       // the hand is hand-sized and nearer, but not hand-like.
       double score = -std::abs(std::log(area / hand_area)) -
                      2.5 * (components_[c].near_mm - global_near) / slice_depth;
+      if (object_area >= options.min_object_area_mm2 * s * s) score += options.held_object_bonus;
+      if (rooted && longest > hand_length) score += options.arm_bonus;
       if (!sample_xs_.empty()) {
         sample_p_.resize(sample_xs_.size());
         const Status scored = likelihood_->handProbability(
@@ -330,11 +338,15 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
       }
       if (score > best_score) {
         best_score = score;
+        best_object_area = object_area;
         chosen = c;
         centre = sum / count;
       }
     }
     region->score = chosen >= 0 ? best_score : 0.0;
+    region->held_object_mm2 =
+        chosen >= 0 && best_object_area >= options.min_object_area_mm2 * s * s ? best_object_area
+                                                                               : 0.0;
     if (chosen >= 0) components_[std::size_t(chosen)].is_hand = true;
   }
 

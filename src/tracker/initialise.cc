@@ -94,6 +94,11 @@ namespace {
 
 constexpr double kArmDisagreeRad = 0.5236;  // 30°
 constexpr double kMinArmOffsetMm = 30.0;    // an arm centroid nearer the hand's gives no axis
+// The labelled frame's neighbours tried: turns of 20° about the view-facing axis (the fingers'
+// spread in the image) and of 23° about the thumb axis (the fingers toward or away from the
+// camera).
+constexpr double kSpinRad = 0.35;
+constexpr double kTiltRad = 0.4;
 
 // The 24 rotations that permute the axes with signs (the proper signed permutation matrices).
 std::vector<Eigen::Matrix3d> axisRotations() {
@@ -257,13 +262,18 @@ Status initialiseScene(const InitOptions& options, InitWorkspace& ws,
   }
   const Eigen::Vector3d view = hand.centroid.normalized();
   // With part labels the orientation is nearly known: the fingers lie away from the palm, the
-  // thumb to one side (+x of a right hand, −x of a left one). Tried first, with small turns.
+  // thumb to one side (+x of a right hand, −x of a left one). Tried first, with small turns
+  // about the palm's normal; later (more hypotheses) tilted about the thumb axis and mirrored
+  // (half a turn about the fingers' axis: the palm the other way, as when the labels put the
+  // thumb on the wrong side of a hand seen from its back).
   std::vector<Eigen::Matrix3d> rotations;
   Eigen::Matrix3d labelled = Eigen::Matrix3d::Identity();
   const bool has_labelled = labelledHandFrame(*ws.hand_data, ws.hand_model->side(), &labelled);
+  auto turned = [](const Eigen::Matrix3d& r, int axis, double angle) {
+    return Eigen::Matrix3d(Eigen::AngleAxisd(angle, r.col(axis)).toRotationMatrix() * r);
+  };
   if (has_labelled) {
-    for (double spin : {0.0, 0.35, -0.35})
-      rotations.push_back(Eigen::AngleAxisd(spin, labelled.col(2)).toRotationMatrix() * labelled);
+    for (double spin : {0.0, kSpinRad, -kSpinRad}) rotations.push_back(turned(labelled, 2, spin));
   }
   // The arm's direction (issue 19 §1): the wrist-to-fingers axis runs from the arm through the
   // hand, whatever the finger labels say. When it disagrees with the labelled frame by more than
@@ -279,38 +289,67 @@ Status initialiseScene(const InitOptions& options, InitWorkspace& ws,
       }
     }
   }
+  // The data's principal axis, both ways along it and both palm orientations, then the
+  // labelled frame's tilted and mirrored neighbours, then the principal axes turned further.
   for (int h = 0; h < 64; ++h) {
     const int orientation = h % 4;
-    const double spin = (h / 4) * 0.5 * ((h / 4) % 2 ? 1.0 : -1.0);  // more hypotheses: turn
+    const double spin = (h / 4) * 0.5 * ((h / 4) % 2 ? 1.0 : -1.0);
     const Eigen::Vector3d y_dir = (orientation & 1 ? -1.0 : 1.0) * hand.axes.col(0);
     // The palm faces the camera (z toward it) or away from it.
     const Eigen::Vector3d z_hint = (orientation & 2 ? 1.0 : -1.0) * view;
-    const Eigen::Matrix3d r = frameFrom(y_dir, z_hint);
-    rotations.push_back(Eigen::AngleAxisd(spin, r.col(2)).toRotationMatrix() * r);
+    rotations.push_back(turned(frameFrom(y_dir, z_hint), 2, spin));
+    if (h == 3 && has_labelled) {
+      for (double tilt : {kTiltRad, -kTiltRad}) rotations.push_back(turned(labelled, 0, tilt));
+      const Eigen::Matrix3d mirrored = turned(labelled, 1, M_PI);
+      for (double spin_m : {0.0, kSpinRad, -kSpinRad})
+        rotations.push_back(turned(mirrored, 2, spin_m));
+    }
   }
-  int tried = 0;
-  for (int h = 0; tried < options.hypotheses && h < int(rotations.size()) * 2; ++h) {
-    const Eigen::Matrix3d& r = rotations[std::size_t(h / 2)];
-    const int shape = h % 2;
 
+  // Each hypothesis (a rotation, open or half curled) is optimised briefly (screen, when
+  // screen_iterations > 0) and ranked by E_val; the best `finalists` get `iterations` more.
+  // Screening first lets many orientations be tried at the cost of a few.
+  struct Candidate {
     ScenePose pose;
-    pose.hand = shapes[std::size_t(shape)];
-    pose.hand.rotation = r;
-    pose.hand.translation.setZero();
-    HOTRACK_RETURN_IF_ERROR(ws.hand_model->evaluate(pose.hand, ws.kinematics, false));
+    double val = std::numeric_limits<double>::infinity();
+  };
+  std::vector<Candidate> candidates;
+  candidates.reserve(std::size_t(options.hypotheses));
+  Optimizer* first = ws.screen != nullptr ? ws.screen : ws.search;
+  for (int h = 0; int(candidates.size()) < options.hypotheses && h < int(rotations.size()) * 2;
+       ++h) {
+    Candidate c;
+    c.pose.hand = shapes[std::size_t(h % 2)];
+    c.pose.hand.rotation = rotations[std::size_t(h / 2)];
+    c.pose.hand.translation.setZero();
+    HOTRACK_RETURN_IF_ERROR(ws.hand_model->evaluate(c.pose.hand, ws.kinematics, false));
     Eigen::Vector3d model_centroid = Eigen::Vector3d::Zero();
     for (const IsotropicGaussian& g : ws.kinematics->gaussians) model_centroid += g.mean;
     model_centroid /= double(kHandNumGaussians);
     // Data sit on the surface, model centres about a finger's radius inside it.
-    pose.hand.translation = hand.centroid - model_centroid + 8.0 * view;
-    pose.object = object_pose;
-    double val = 0;
-    HOTRACK_RETURN_IF_ERROR(evaluateHypothesis(ws, &pose, ws.search, &val));
-    if (std::isfinite(val) && val < *best_val) {
-      *best_val = val;
-      *best = pose;
+    c.pose.hand.translation = hand.centroid - model_centroid + 8.0 * view;
+    c.pose.object = object_pose;
+    HOTRACK_RETURN_IF_ERROR(evaluateHypothesis(ws, &c.pose, first, &c.val));
+    if (!std::isfinite(c.val)) c.val = std::numeric_limits<double>::infinity();
+    candidates.push_back(c);
+  }
+  if (ws.screen != nullptr) {
+    const std::size_t keep = std::min(candidates.size(), std::size_t(options.finalists));
+    std::partial_sort(candidates.begin(), candidates.begin() + std::ptrdiff_t(keep),
+                      candidates.end(),
+                      [](const Candidate& a, const Candidate& b) { return a.val < b.val; });
+    candidates.resize(keep);
+    for (Candidate& c : candidates) {
+      if (!std::isfinite(c.val)) continue;
+      HOTRACK_RETURN_IF_ERROR(evaluateHypothesis(ws, &c.pose, ws.search, &c.val));
+      if (!std::isfinite(c.val)) c.val = std::numeric_limits<double>::infinity();
     }
-    ++tried;
+  }
+  for (const Candidate& c : candidates) {
+    if (c.val < *best_val) {
+      *best_val = c.val;
+      *best = c.pose;
+    }
   }
   if (!std::isfinite(*best_val)) return invalidArgument("initialise: no hypothesis converged");
   if (ws.refine != nullptr) {

@@ -25,6 +25,7 @@ struct InitWorkspace {
   double data_self_overlap = 0;
   EnergyTerm* search_energy = nullptr;  // minimised per hypothesis (E_label)
   EnergyTerm* val_energy = nullptr;     // ranks the hypotheses (E_val)
+  Optimizer* screen = nullptr;          // InitOptions::screen_iterations (null: none)
   Optimizer* search = nullptr;          // InitOptions::iterations
   Optimizer* refine = nullptr;          // InitOptions::refine_iterations (may be null)
   VisibilityMap* visibility = nullptr;

@@ -162,7 +162,7 @@ struct Tracker::Impl {
 
   std::unique_ptr<Proposal> proposals[2];
   std::unique_ptr<CombinedEnergy> init_search, init_val;
-  std::unique_ptr<Optimizer> init_optimizer, refine_optimizer;
+  std::unique_ptr<Optimizer> screen_optimizer, init_optimizer, refine_optimizer;
   std::unique_ptr<internal::ProposalWorker> worker;
   std::function<void()> worker_job;
 
@@ -235,6 +235,12 @@ Status Tracker::Impl::build() {
   auto init_opt = Optimizer::create(init_options);
   HOTRACK_RETURN_IF_ERROR(init_opt.status().withContext("init"));
   init_optimizer = std::move(init_opt).value();
+  if (options.init.screen_iterations > 0) {
+    init_options.iterations = options.init.screen_iterations;
+    auto screen = Optimizer::create(init_options);
+    HOTRACK_RETURN_IF_ERROR(screen.status().withContext("init"));
+    screen_optimizer = std::move(screen).value();
+  }
   if (options.init.refine_iterations > 0) {
     init_options.iterations = options.init.refine_iterations;
     auto refine = Optimizer::create(init_options);
@@ -259,6 +265,7 @@ void Tracker::Impl::fillInitWorkspace(internal::InitWorkspace* ws, double self_o
   ws->data_self_overlap = self_overlap;
   ws->search_energy = init_search.get();
   ws->val_energy = init_val.get();
+  ws->screen = screen_optimizer.get();
   ws->search = init_optimizer.get();
   ws->refine = refine_optimizer.get();
   ws->visibility = &visibility;
@@ -547,7 +554,10 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& full_frame, TrackResult* r
     last = attemptAmount();
     const bool searching = region.found && !region.from_hint &&
                            options.input.hand_region.enabled;
-    if (!searching || (attempt == 0 && last.share >= kMinHandShare)) break;
+    // A candidate holding the object is the hand whatever layer one says (held_object_bonus).
+    const bool holds_object = options.input.hand_region.held_object_bonus > 0 &&
+                              region.held_object_mm2 > 0;
+    if (!searching || (attempt == 0 && (last.share >= kMinHandShare || holds_object))) break;
     if (last.area_mm2 > best_amount.area_mm2) {
       best_amount = last;
       best_exclusions = hint.excluded_centres_mm.size();

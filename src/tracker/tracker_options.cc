@@ -34,6 +34,9 @@ TrackerOptions TrackerOptions::forSequence(const SequenceInfo& info) {
 Status InitOptions::validate() const {
   HOTRACK_RETURN_IF_ERROR(checkIntRange("init.hypotheses", hypotheses, 1, 64));
   HOTRACK_RETURN_IF_ERROR(checkIntRange("init.iterations", iterations, 1, 1000));
+  HOTRACK_RETURN_IF_ERROR(
+      checkIntRange("init.screen_iterations", screen_iterations, 0, 1000));
+  HOTRACK_RETURN_IF_ERROR(checkIntRange("init.finalists", finalists, 1, 64));
   HOTRACK_RETURN_IF_ERROR(checkIntRange("init.refine_iterations", refine_iterations, 0, 1000));
   return checkIntRange("init.min_hand_gaussians", min_hand_gaussians, 1, 10000);
 }

@@ -293,6 +293,58 @@ TEST(HandRegion, TheLikelihoodTurnsTheChoiceFromANearerBlob) {
   finder.setLikelihood(nullptr);
 }
 
+// The same hand holding an object at its fingertips: with held_object_bonus the frame-alone
+// score prefers the hand that holds the object to the nearer box (issue 18: a box on the table
+// took the place of the hand holding the tracked object); without it the box still wins.
+TEST(HandRegion, TheHeldObjectBonusPrefersTheHandThatHoldsTheObject) {
+  auto holding = [] {
+    Scene s = handBesideANearerBox();
+    objectBox(&s, 72, 50, 108, 72, 505.0f);
+    return s;
+  };
+  HandRegionFinder finder;
+  HandRegion region;
+  HandRegionOptions options;
+  options.held_object_bonus = 0.0;
+  Scene plain = holding();
+  ASSERT_TRUE(finder.find(plain.camera, plain.all(), options, {}, plain.depth.data(),
+                          plain.object.data(), nullptr, &region).ok());
+  ASSERT_TRUE(region.found);
+  EXPECT_GT(region.centre_mm.x(), 0) << "without the bonus the nearer box is taken";
+  EXPECT_EQ(region.held_object_mm2, 0.0);
+  options = HandRegionOptions();
+  EXPECT_EQ(options.held_object_bonus, 1.0);  // the default
+  Scene held = holding();
+  ASSERT_TRUE(finder.find(held.camera, held.all(), options, {}, held.depth.data(),
+                          held.object.data(), nullptr, &region).ok());
+  ASSERT_TRUE(region.found);
+  EXPECT_LT(region.centre_mm.x(), 0) << "the hand holding the object is taken";
+  EXPECT_GT(region.held_object_mm2, options.min_object_area_mm2);
+  options.held_object_bonus = 11;
+  EXPECT_NE(options.validate().message().find("held_object_bonus"), std::string::npos);
+}
+
+// The hand's forearm runs to the image's border, the box's nothing: with arm_bonus the hand
+// wins over the nearer box (off by default: on the SR305 frames it favoured the torso).
+TEST(HandRegion, TheArmBonusPrefersTheCandidateAnArmLeadsTo) {
+  HandRegionFinder finder;
+  HandRegion region;
+  HandRegionOptions options;
+  EXPECT_EQ(options.arm_bonus, 0.0);
+  Scene plain = handBesideANearerBox();
+  ASSERT_TRUE(finder.find(plain.camera, plain.all(), options, {}, plain.depth.data(),
+                          plain.object.data(), nullptr, &region).ok());
+  EXPECT_GT(region.centre_mm.x(), 0);
+  options.arm_bonus = 1.0;
+  Scene armed = handBesideANearerBox();
+  ASSERT_TRUE(finder.find(armed.camera, armed.all(), options, {}, armed.depth.data(),
+                          armed.object.data(), nullptr, &region).ok());
+  ASSERT_TRUE(region.found);
+  EXPECT_LT(region.centre_mm.x(), 0) << "the candidate with an arm is taken";
+  options.arm_bonus = -1;
+  EXPECT_NE(options.validate().message().find("arm_bonus"), std::string::npos);
+}
+
 // The tracker's retry: a candidate that held no hand is excluded and the next one is taken.
 TEST(HandRegion, AnExcludedCandidateIsPassedOver) {
   Scene s = handBesideANearerBox();
