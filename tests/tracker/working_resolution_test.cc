@@ -127,6 +127,7 @@ struct TrackedRun {
   double combined = 0;
   int frames = 0;
   int hand_gaussians = 0;
+  double stage_ms = 0, total_ms = 0;  // summed over the frames
 };
 
 // Tracks `dir` from its first frame with the oracle (the forests aside: this compares the
@@ -164,6 +165,9 @@ TrackedRun trackSequence(const std::string& dir, int working_width, int frames) 
     auto e = evaluateFrame(estimate, truth->rows[std::size_t(i)], info.object);
     if (e.ok() && e->combined_mm) run.combined += *e->combined_mm, ++run.frames;
     run.hand_gaussians += r.hand_data_gaussians;
+    run.stage_ms += r.ms.segment + r.ms.classify + r.ms.mixture + r.ms.visibility + r.ms.optimise +
+                    r.ms.initialise;
+    run.total_ms += r.ms.total;
   }
   if (run.frames > 0) run.combined /= run.frames;
   return run;
@@ -193,6 +197,13 @@ TEST(WorkingResolution, A640By480SequenceTracksLikeTheSameSceneAt320By240) {
   EXPECT_LT(reduced.combined, at320.combined + 5.0);
   EXPECT_LT(reduced.hand_gaussians, 1.5 * at320.hand_gaussians);
   EXPECT_GT(full.hand_gaussians, 2 * reduced.hand_gaussians);
+  // Every per-frame cost is inside a stage (issue 20 §2): the stages add up to the total
+  // within 5 % over the frames (summed, so that one frame the machine preempted does not
+  // decide).
+  for (const TrackedRun* r : {&at320, &reduced, &full}) {
+    std::printf("stages %.1f ms of %.1f ms in total\n", r->stage_ms, r->total_ms);
+    EXPECT_NEAR(r->stage_ms, r->total_ms, 0.05 * r->total_ms);
+  }
 }
 
 }  // namespace
