@@ -25,13 +25,17 @@
 //                           untimed pass through all the frames from the truth of frame 0, made
 //                           once per configuration: the accuracy does not depend on how many
 //                           iterations the timing ran.
+// BM_Track/Rotate@640/2/lbfgs[/full], BM_Track/Rotate[@640]+clutter/2/lbfgs: the same Rotate
+// motion drawn at 640×480 (tracked at the working resolution, the default, and in full with
+// working_width 0), and with a person behind the hand and things on the table (issue 20).
 // BM_TrackInit/<sequence>: a frame with automatic initialisation (reset() before each frame,
 // outside the timing), two threads, L-BFGS; counters initialise_ms, total_ms (medians)
 // and the errors of the initialised frames (those the timing ran over).
 //
 // After the run the binary prints `track-median-ms: X`, X = total_ms of BM_Track/Rotate/2/lbfgs
-// (the tracker's defaults)
-// (one line for scripts to read).
+// (the tracker's defaults), and `track-640-ratio: R`, the 640×480 median over the 320×240 one of
+// the same run (goal ≤ 1.3), `track-640-full-ratio` the same in full, `track-640-clutter-ms`
+// (goal ≤ 10 ms).
 #include <benchmark/benchmark.h>
 #include <stdlib.h>
 #include <time.h>
@@ -43,6 +47,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -83,6 +88,20 @@ TempRoot& tempRoot() {
   return root;
 }
 
+// How a sequence is drawn: the paper's 320×240, or 640×480 (a Kinect v1 / RealSense-sized
+// sensor), with or without a person behind the hand and things on the table.
+struct Scene {
+  BenchmarkSequence kind = BenchmarkSequence::kRotate;
+  bool vga = false;
+  bool clutter = false;
+  bool operator<(const Scene& o) const {
+    return std::tie(kind, vga, clutter) < std::tie(o.kind, o.vga, o.clutter);
+  }
+  std::string name() const {
+    return std::string(benchmarkSequenceName(kind)) + (vga ? "@640" : "") + (clutter ? "+clutter" : "");
+  }
+};
+
 struct SequenceData {
   Status status;  // not ok: the benchmarks of this sequence skip with its message
   std::string name;
@@ -108,13 +127,15 @@ Status poseOfRow(const AnnotatedPoints& row, ScenePose* pose) {
   return Status();
 }
 
-Status loadSequence(BenchmarkSequence kind, SequenceData* data) {
-  data->name = benchmarkSequenceName(kind);
+Status loadSequence(const Scene& scene, SequenceData* data) {
+  data->name = scene.name();
   if (tempRoot().path.empty()) return ioError("cannot create a temporary directory");
   data->dir = tempRoot().path + "/" + data->name;
   BenchmarkOptions options;
   options.frames = kFrames;
-  HOTRACK_RETURN_IF_ERROR(writeBenchmarkSequence(kind, data->dir, options));
+  if (scene.vga) options.camera = defaultSynthCamera().scaled(2.0);
+  options.distractor_person = options.distractor_table = scene.clutter;
+  HOTRACK_RETURN_IF_ERROR(writeBenchmarkSequence(scene.kind, data->dir, options));
   auto source = ImageSequenceSource::open(data->dir);
   if (!source) return source.status();
   data->info = (*source)->info();
@@ -131,15 +152,15 @@ Status loadSequence(BenchmarkSequence kind, SequenceData* data) {
   return poseOfRow(data->truth.front(), &data->start);
 }
 
-const SequenceData& sequence(BenchmarkSequence kind) {
-  static std::map<BenchmarkSequence, SequenceData> cache;
-  auto it = cache.find(kind);
+const SequenceData& sequence(const Scene& scene) {
+  static std::map<Scene, SequenceData> cache;
+  auto it = cache.find(scene);
   if (it == cache.end()) {
     SequenceData data;
-    data.status = loadSequence(kind, &data);
+    data.status = loadSequence(scene, &data);
     if (!data.status.ok())
       std::fprintf(stderr, "track_bench: %s\n", data.status.toString().c_str());
-    it = cache.emplace(kind, std::move(data)).first;
+    it = cache.emplace(scene, std::move(data)).first;
   }
   return it->second;
 }
@@ -152,6 +173,9 @@ struct Config {
   OptimizerKind optimizer = OptimizerKind::kLbfgs;  // the tracker's default
   bool oracle = false;  // the sequence's labels instead of the shipped forests
   bool object_turns = true;  // TrackerOptions::object_turns
+  bool vga = false;          // 640×480
+  bool clutter = false;      // a person behind, things on the table
+  int working_width = -1;    // TrackerOptions::working_width; < 0 the default
 };
 
 // A tracker as `hotrack track` builds one for the sequence: its options, the box model and the
@@ -162,6 +186,7 @@ Expected<std::unique_ptr<Tracker>> makeTracker(const SequenceData& data, const C
   options.optimizer.kind = config.optimizer;
   if (config.oracle) options.part_classifier = PartClassifierChoice::kNone;
   options.object_turns = config.object_turns;
+  if (config.working_width >= 0) options.working_width = config.working_width;
   auto tracker = Tracker::create(options);
   if (!tracker) return tracker.status();
   auto object = ObjectModel::fromShape(data.info.object);
@@ -252,13 +277,16 @@ void setStageCounters(benchmark::State& state, const std::vector<StageTimes>& ti
   }
 }
 
+Scene sceneOf(const Config& c) { return Scene{c.kind, c.vga, c.clutter}; }
+
 std::string configKey(const Config& c) {
-  return std::string(benchmarkSequenceName(c.kind)) + "/" + (c.two_threads ? "2" : "1") + "/" +
-         (c.optimizer == OptimizerKind::kLbfgs ? "lbfgs" : "gd") + (c.oracle ? "/oracle" : "") + (c.object_turns ? "" : "/no_turns");
+  return sceneOf(c).name() + "/" + (c.two_threads ? "2" : "1") + "/" +
+         (c.optimizer == OptimizerKind::kLbfgs ? "lbfgs" : "gd") + (c.oracle ? "/oracle" : "") +
+         (c.object_turns ? "" : "/no_turns") + (c.working_width == 0 ? "/full" : "");
 }
 
 void BM_Track(benchmark::State& state, Config config) {
-  const SequenceData& data = sequence(config.kind);
+  const SequenceData& data = sequence(sceneOf(config));
   if (!data.status.ok()) return state.SkipWithError(data.status.toString().c_str());
   auto tracker = makeTracker(data, config);
   if (!tracker) return state.SkipWithError(tracker.status().toString().c_str());
@@ -308,7 +336,7 @@ void BM_Track(benchmark::State& state, Config config) {
 }
 
 void BM_TrackInit(benchmark::State& state, BenchmarkSequence kind) {
-  const SequenceData& data = sequence(kind);
+  const SequenceData& data = sequence(Scene{kind});
   if (!data.status.ok()) return state.SkipWithError(data.status.toString().c_str());
   auto tracker = makeTracker(data, Config{kind, true, OptimizerKind::kLbfgs});
   if (!tracker) return state.SkipWithError(tracker.status().toString().c_str());
@@ -366,6 +394,18 @@ void registerAll() {
     // Without the object's quarter-turn check: what it costs per frame.
     const Config no_turns{kind, true, OptimizerKind::kLbfgs, false, false};
     benchmark::RegisterBenchmark(("BM_Track/" + configKey(no_turns)).c_str(), BM_Track, no_turns)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->MeasureProcessCPUTime();
+  }
+  // 640×480 (issue 20): the same Rotate motion drawn at twice the resolution, at the working
+  // resolution (the default) and in full, and with a person and table things in view.
+  for (const Config& c :
+       {Config{BenchmarkSequence::kRotate, true, OptimizerKind::kLbfgs, false, true, true},
+        Config{BenchmarkSequence::kRotate, true, OptimizerKind::kLbfgs, false, true, true, false, 0},
+        Config{BenchmarkSequence::kRotate, true, OptimizerKind::kLbfgs, false, true, true, true},
+        Config{BenchmarkSequence::kRotate, true, OptimizerKind::kLbfgs, false, true, false, true}}) {
+    benchmark::RegisterBenchmark(("BM_Track/" + configKey(c)).c_str(), BM_Track, c)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime()
         ->MeasureProcessCPUTime();
@@ -453,5 +493,18 @@ int main(int argc, char** argv) {
   } else {
     std::printf("track-median-ms: unavailable (filtered)\n");
   }
+  // Issue 20's goals: 640×480 at most 1.3 × the same scene at 320×240, in one run; a cluttered
+  // 640×480 frame at most 10 ms once the hand is found.
+  const double vga = reporter.totalMs("BM_Track/Rotate@640/2/lbfgs");
+  const double vga_full = reporter.totalMs("BM_Track/Rotate@640/2/lbfgs/full");
+  const double clutter = reporter.totalMs("BM_Track/Rotate@640+clutter/2/lbfgs");
+  if (ms > 0 && vga >= 0) {
+    std::printf("track-640-ratio: %.2f (640x480 %.3f ms, 320x240 %.3f ms)\n", vga / ms, vga, ms);
+  } else {
+    std::printf("track-640-ratio: unavailable (filtered)\n");
+  }
+  if (ms > 0 && vga_full >= 0)
+    std::printf("track-640-full-ratio: %.2f (working_width 0: %.3f ms)\n", vga_full / ms, vga_full);
+  if (clutter >= 0) std::printf("track-640-clutter-ms: %.3f\n", clutter);
   return 0;
 }
