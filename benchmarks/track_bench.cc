@@ -374,6 +374,59 @@ void BM_TrackInit(benchmark::State& state, BenchmarkSequence kind) {
   state.SetItemsProcessed(state.iterations());
 }
 
+// Frames of depth noise in 150–1000 mm over the whole image, random colour: per pixel (every
+// pixel its own depth), or in blocks of 12×12 pixels each at one depth ± 3 mm (surfaces the
+// hand finder can take for a hand); with the hand finder, or without it (every pixel of the
+// depth cut a leaf: the worst case of the input stage and of the initialiser, which runs on
+// every frame that seems to show a hand). Issue 21 defect 6: no input costs more than 50 ms at
+// 320×240. Counters: total_ms (median), max_ms, data_gaussians (median).
+struct NoiseCase {
+  bool vga = false;
+  bool blocks = false;
+  bool finder = true;
+};
+
+void BM_TrackNoise(benchmark::State& state, NoiseCase noise) {
+  const CameraIntrinsics camera =
+      noise.vga ? defaultSynthCamera().scaled(2.0) : defaultSynthCamera();
+  TrackerOptions options;
+  options.camera = camera;
+  options.input.hand_region.enabled = noise.finder;
+  auto tracker = Tracker::create(options);
+  if (!tracker) return state.SkipWithError(tracker.status().toString().c_str());
+  std::vector<RgbdFrame> frames(8);
+  std::uint32_t seed = 7;
+  auto next = [&] { return seed = seed * 1664525u + 1013904223u; };
+  for (RgbdFrame& f : frames) {
+    f.resize(camera.width, camera.height, true);
+    std::vector<std::uint16_t> block(std::size_t((camera.width / 12 + 1) * (camera.height / 12 + 1)));
+    for (auto& b : block) b = std::uint16_t(153 + next() % 845);
+    for (int i = 0; i < camera.width * camera.height; ++i) {
+      const int x = i % camera.width, y = i / camera.width;
+      f.depthData()[i] =
+          noise.blocks
+              ? std::uint16_t(block[std::size_t((y / 12) * (camera.width / 12 + 1) + x / 12)] +
+                              next() % 7 - 3)
+              : std::uint16_t(150 + next() % 851);
+      for (int c = 0; c < 3; ++c) f.colorData()[3 * i + c] = std::uint8_t(next() >> 24);
+    }
+  }
+  std::vector<double> total, gaussians;
+  double slowest = 0;
+  TrackResult result;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Status s = (*tracker)->track(frames[i++ % frames.size()].view(), &result);
+    if (!s.ok()) return state.SkipWithError(s.toString().c_str());
+    total.push_back(result.ms.total);
+    gaussians.push_back(result.hand_data_gaussians + result.object_data_gaussians);
+    slowest = std::max(slowest, result.ms.total);
+  }
+  state.counters["total_ms"] = median(std::move(total));
+  state.counters["max_ms"] = slowest;
+  state.counters["data_gaussians"] = median(std::move(gaussians));
+}
+
 void registerAll() {
   for (BenchmarkSequence kind : kSequences) {
     for (bool two : {false, true}) {
@@ -406,6 +459,16 @@ void registerAll() {
         Config{BenchmarkSequence::kRotate, true, OptimizerKind::kLbfgs, false, true, true, true},
         Config{BenchmarkSequence::kRotate, true, OptimizerKind::kLbfgs, false, true, false, true}}) {
     benchmark::RegisterBenchmark(("BM_Track/" + configKey(c)).c_str(), BM_Track, c)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->MeasureProcessCPUTime();
+  }
+  for (const NoiseCase& n : {NoiseCase{false, false, true}, NoiseCase{false, true, true},
+                             NoiseCase{false, false, false}, NoiseCase{false, true, false},
+                             NoiseCase{true, true, true}, NoiseCase{true, false, false}}) {
+    const std::string name = std::string("BM_TrackNoise/") + (n.vga ? "640" : "320") +
+                             (n.blocks ? "/blocks" : "/pixels") + (n.finder ? "" : "/no_finder");
+    benchmark::RegisterBenchmark(name.c_str(), BM_TrackNoise, n)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime()
         ->MeasureProcessCPUTime();

@@ -58,6 +58,12 @@ struct HOTRACK_EXPORT QuadtreeOptions {
   /// The fraction of a node's pixels that must be valid for it to merge; (0, 1], default 1.
   /// Below 1, leaves may cover small holes; their centre is that of their valid pixels.
   double min_valid_fraction = 1.0;
+  /// The most leaves a mixture keeps: a larger one is thinned to this many by keeping evenly
+  /// spaced leaves of the quadtree's order (neighbouring blocks), which bounds every per-frame
+  /// cost that grows with the data (a frame of depth noise made 15000 leaves and cost over a
+  /// second, issue 21). 16 to 10^6, default 3000 (a hand at 320×240 makes 400–800 and at
+  /// 640×480 in full about 2100).
+  int max_leaves = 3000;
 
   /// ok, or an error naming the field, e.g. "quadtree.cluster_threshold = nan: must be > 0".
   Status validate() const;
@@ -126,6 +132,9 @@ class HOTRACK_EXPORT DataMixture {
   /// Appends one leaf (used by the builder). Precondition: size() < the reserved count.
   void push(float x, float y, float z, float sigma, std::uint8_t label, float probability, float u,
             float v, int side_px, int pixel_count);
+  /// Keeps `count` evenly spaced entries of the size() (every size()/count-th, in order) when
+  /// there are more (used by the builder, before finish()).
+  void thinTo(int count);
   /// Writes the padding after the last entry (used by the builder, after the last push).
   void finish();
 

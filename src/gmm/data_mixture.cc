@@ -21,7 +21,7 @@ Status QuadtreeOptions::validate() const {
   if (!(min_valid_fraction > 0 && min_valid_fraction <= 1))
     return internal::fieldError("quadtree.min_valid_fraction", min_valid_fraction,
                                 "must be in (0, 1]");
-  return Status();
+  return internal::checkIntRange("quadtree.max_leaves", max_leaves, 16, 1000000);
 }
 
 namespace {
@@ -78,6 +78,29 @@ void DataMixture::push(float x, float y, float z, float sigma, std::uint8_t labe
   pixel_count_[k] = static_cast<std::uint8_t>(pixel_count);
 }
 
+void DataMixture::thinTo(int count) {
+  if (count <= 0 || size_ <= count) return;
+  // Entry j of the kept ones is entry floor(j · size / count): evenly spaced, in order, so
+  // each kept leaf moves only forward and the copy can be made in place.
+  const double step = double(size_) / double(count);
+  for (int j = 0; j < count; ++j) {
+    const auto from = std::size_t(double(j) * step), to = std::size_t(j);
+    x_[to] = x_[from];
+    y_[to] = y_[from];
+    z_[to] = z_[from];
+    sigma_[to] = sigma_[from];
+    sigma2_[to] = sigma2_[from];
+    weight_[to] = weight_[from];
+    label_[to] = label_[from];
+    probability_[to] = probability_[from];
+    u_[to] = u_[from];
+    v_[to] = v_[from];
+    side_px_[to] = side_px_[from];
+    pixel_count_[to] = pixel_count_[from];
+  }
+  size_ = count;
+}
+
 void DataMixture::finish() {
   padded_size_ = roundUp(size_, kPadding);
   for (auto k = std::size_t(size_); k < std::size_t(padded_size_); ++k) {
@@ -130,6 +153,7 @@ Status buildDataMixture(const DepthMmView& depth, const PixelRect& roi,
   // for the whole image (not the roi) means a moving hand never makes a later frame allocate.
   mixture->reserve(depth.width * depth.height);
   internal::appendQuadtreeLeaves(depth, roi, camera, options, histograms, default_label, mixture);
+  mixture->thinTo(options.max_leaves);
   mixture->finish();
   return Status();
 }

@@ -346,3 +346,43 @@ TEST(QuadtreeOptions, ValidateNamesTheField) {
 }
 
 }  // namespace
+
+// A frame of depth noise (no two neighbours within the cluster threshold) makes one leaf a
+// pixel; max_leaves thins it to evenly spaced leaves of the full mixture, which bounds the
+// per-frame cost of everything downstream (issue 21 defect 6).
+TEST(Quadtree, MaxLeavesThinsANoisyFrameEvenly) {
+  Depth d(320, 240, 0.0f);
+  std::uint32_t state = 12345;
+  for (float& v : d.mm) {
+    state = state * 1664525u + 1013904223u;
+    v = 150.0f + float(state >> 8) / float(1u << 24) * 850.0f;
+  }
+  const CameraIntrinsics cam = camera(320, 240, 160);
+  QuadtreeOptions all;
+  all.max_leaves = 1000000;
+  const DataMixture full = build(d, cam, all);
+  ASSERT_GT(full.size(), 20000);
+  const DataMixture thinned = build(d, cam);
+  ASSERT_EQ(thinned.size(), QuadtreeOptions().max_leaves);
+  EXPECT_EQ(thinned.paddedSize() % DataMixture::kPadding, 0);
+  EXPECT_EQ(thinned.weight()[thinned.size()], 0.0f);  // the padding after the kept leaves
+  // Each kept leaf is one of the full mixture's, in order; together they cover the image.
+  double mean_full = 0, mean_kept = 0;
+  for (int i = 0; i < full.size(); ++i) mean_full += full.u()[i];
+  int j = 0;
+  for (int i = 0; i < thinned.size(); ++i) {
+    while (j < full.size() && !(full.u()[j] == thinned.u()[i] && full.v()[j] == thinned.v()[i])) ++j;
+    ASSERT_LT(j, full.size()) << "kept leaf " << i << " is not a leaf of the full mixture";
+    EXPECT_EQ(full.z()[j], thinned.z()[i]);
+    mean_kept += thinned.u()[i];
+  }
+  EXPECT_NEAR(mean_kept / thinned.size(), mean_full / full.size(), 2.0);
+  // A hand-sized mixture is untouched.
+  Depth flat(320, 240, 0.0f);
+  for (int y = 80; y < 160; ++y)
+    for (int x = 120; x < 200; ++x) flat.at(x, y) = 500.0f;
+  EXPECT_EQ(build(flat, cam).size(), build(flat, cam, all).size());
+  QuadtreeOptions bad;
+  bad.max_leaves = 15;
+  EXPECT_NE(bad.validate().message().find("quadtree.max_leaves"), std::string::npos);
+}
