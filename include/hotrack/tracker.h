@@ -240,14 +240,25 @@ struct StageTimes {
   double total = 0;       ///< the whole track() call
 };
 
+/// N points at the origin.
+template <std::size_t N>
+std::array<Eigen::Vector3d, N> zeroPoints() {
+  std::array<Eigen::Vector3d, N> a;
+  a.fill(Eigen::Vector3d::Zero());
+  return a;
+}
+
 /// The outcome of one track() call. Reuse one object: its storage is fixed size.
 struct HOTRACK_EXPORT TrackResult {
   TrackStatus status = TrackStatus::kNoHand;
   std::int64_t frame_index = -1;  ///< RgbdFrameView::index of the frame
   HandPose hand;                  ///< the 26 hand parameters
   std::array<double, kHandNumDofs> hand_params{};  ///< hand.toVector()
-  std::array<Eigen::Vector3d, kHandNumKeypoints> keypoints{};  ///< camera frame, mm
-  std::array<Eigen::Vector3d, kHandNumFingers> fingertips{};   ///< thumb … little
+  /// Camera frame, mm; zero before the first tracked frame (Eigen's vectors do not zero
+  /// themselves: `{}` alone left them undefined).
+  std::array<Eigen::Vector3d, kHandNumKeypoints> keypoints = zeroPoints<kHandNumKeypoints>();
+  /// Thumb … little, camera frame, mm; zero likewise.
+  std::array<Eigen::Vector3d, kHandNumFingers> fingertips = zeroPoints<kHandNumFingers>();
   bool has_object = false;
   RigidPose object;  ///< cam_from_object
   std::array<std::optional<Eigen::Vector3d>, 3> corners{};  ///< c0–c2 (sequence-format.md)

@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/distractors.h"
 #include "support/test_support.h"
 
 using namespace hotrack;
@@ -296,6 +297,7 @@ struct SlidingRun {
   std::vector<TrackStatus> statuses;
   std::vector<double> fingertips_mm, object_mm;
   int back_at = -1;  // the first frame in view again
+  bool clutter = false;  // a person behind the hand and things on a table (issue 19 §2)
 
   void run() {
     Expected<BenchmarkScript> script = BenchmarkScript::create(BenchmarkSequence::kRotate);
@@ -312,6 +314,16 @@ struct SlidingRun {
     ASSERT_TRUE(scene0.ok());
     HandKinematics truth;
     ASSERT_TRUE(script->handModel().evaluate(scene0->hand_pose, &truth, false).ok());
+    if (clutter) {
+      // Placed clear of the hand where it is still; what stays in view while the hand is
+      // away is the clutter alone.
+      std::vector<internal::KeepOut> keep_out;
+      internal::appendKeepOut(*scene0, truth, &keep_out);
+      internal::SynthRng rng(20261225);
+      internal::addPerson(keep_out, false, PartLabel::kBackground, &rng, &scene0->clutter);
+      internal::addTableObjects(keep_out, defaultSynthCamera(), script->objectBgr(), false, &rng,
+                                &scene0->planes, &scene0->clutter);
+    }
     RgbdFrame frame;
     TrackResult r, last_before_leaving;
     bool left_view = false;
@@ -362,6 +374,23 @@ struct SlidingRun {
     return -1;
   }
 };
+
+TEST(TrackerRecovery, TheHandSlidingOutAndBackBeforeAPersonAndATable) {
+  SlidingRun run;
+  run.clutter = true;
+  run.run();
+  if (HasFatalFailure()) return;
+  ASSERT_GE(run.back_at, 0);
+  int away_tracked = 0;
+  for (std::size_t i = 0; i < run.shifts.size(); ++i)
+    away_tracked += std::abs(run.shifts[i]) >= 400 && tracking(run.statuses[i]);
+  const int found = run.framesUntilFound(run.fingertips_mm, 100.0);
+  std::printf("with clutter: %d frame(s) tracked while the hand was away; the hand within 100 mm "
+              "%d frame(s) after it is back\n",
+              away_tracked, found);
+  EXPECT_GE(found, 0);
+  EXPECT_LT(found, 10);
+}
 
 TEST(TrackerRecovery, TheHandSlidingOutOfTheImageAndBackFromTheOtherSide) {
   SlidingRun run;

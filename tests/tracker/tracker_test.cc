@@ -658,3 +658,16 @@ TEST(TrackerAccuracy, FromTheTruePoseOfTheFirstFrame) {
 }
 
 }  // namespace
+
+namespace {
+// A fresh result reads as zeros, not as whatever the memory held (Eigen's vectors do not
+// initialise themselves; the fingertips of an unused TrackResult were printed as 1e150).
+TEST(TrackResultDefaults, PointsStartAtTheOrigin) {
+  for (int k = 0; k < 4; ++k) {
+    auto r = std::make_unique<TrackResult>();
+    for (const auto& p : r->keypoints) EXPECT_EQ(p, Eigen::Vector3d::Zero());
+    for (const auto& p : r->fingertips) EXPECT_EQ(p, Eigen::Vector3d::Zero());
+    r->fingertips[0].setConstant(1e150);  // dirty the heap for the next round
+  }
+}
+}  // namespace
