@@ -108,3 +108,13 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/hotrackConfigVersion.cmak
   COMPATIBILITY SameMajorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/hotrackConfig.cmake ${PROJECT_BINARY_DIR}/hotrackConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hotrack)
+# pkg-config (`pkg-config --cflags --libs hotrack`), for builds that do not use CMake.
+file(RELATIVE_PATH HOTRACK_PC_TO_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
+string(REGEX REPLACE "/$" "" HOTRACK_PC_TO_PREFIX "${HOTRACK_PC_TO_PREFIX}")
+configure_file(${PROJECT_SOURCE_DIR}/cmake/hotrack.pc.in ${PROJECT_BINARY_DIR}/hotrack.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/hotrack.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+# The licence and the user's documentation.
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/README.md
+  DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs
+  FILES_MATCHING PATTERN "*.md" PATTERN "*.png")

@@ -49,3 +49,13 @@ add_test(NAME packaging/examples
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_examples.cmake)
 set_tests_properties(packaging/examples PROPERTIES FIXTURES_REQUIRED hotrack_installed
   LABELS packaging TIMEOUT 900)
+
+# The pkg-config file: the consumer compiled and linked with `pkg-config --cflags --libs
+# hotrack` alone, no CMake, and run.
+add_test(NAME packaging/pkg_config
+  COMMAND ${CMAKE_COMMAND} -DPREFIX=${_prefix} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer/main.cc
+    -DBINARY=${CMAKE_CURRENT_BINARY_DIR}/pkg_config_consumer -DCXX=${CMAKE_CXX_COMPILER}
+    -DCONSUMER_FLAGS=${_consumer_flags}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_pkg_config.cmake)
+set_tests_properties(packaging/pkg_config PROPERTIES FIXTURES_REQUIRED hotrack_installed
+  LABELS packaging)
