@@ -338,7 +338,8 @@ class HOTRACK_EXPORT HandModel {
   /// key: missing key, wrong type, non-numeric value, and everything validate() rejects; a
   /// malformed, truncated, binary or empty file is a parse error, never a crash.
   static Expected<HandModel> load(const std::string& path);
-  /// Writes the model file (YAML unless the path ends in .json). save → load gives an equal spec.
+  /// Writes the model file: JSON when the path ends in .json, YAML whatever else it ends in (never
+  /// XML, which load() does not read). save → load gives an equal spec.
   Status save(const std::string& path) const;
 
   /// The description it was built from, bones in HandBone order.

@@ -189,6 +189,13 @@ Expected<std::unique_ptr<ImageSequenceSource>> ImageSequenceSource::open(const s
   HOTRACK_RETURN_IF_ERROR(checkNumbering(dir, "depth", info->frames));
   HOTRACK_RETURN_IF_ERROR(checkFolder(dir, "color", /*required=*/false, &impl->has_color));
   if (impl->has_color) HOTRACK_RETURN_IF_ERROR(checkNumbering(dir, "color", info->frames));
+  // The object is found by its colour: a colour range with no colour images would fail every
+  // frame at track() instead of here (issue 21 defect 8).
+  if (info->has_hsv && !impl->has_color) {
+    return invalidArgument(dir + "/sequence.yaml: object.hsv_low and hsv_high are given but " +
+                           dir + "/color/ is missing: the object is found by its colour; add "
+                           "the colour images or remove the colour range");
+  }
   HOTRACK_RETURN_IF_ERROR(checkFolder(dir, "labels", /*required=*/false, &impl->has_labels));
   if (impl->has_labels) HOTRACK_RETURN_IF_ERROR(checkNumbering(dir, "labels", info->frames));
   // groundtruth.csv is optional, but one that is there and cannot be read (a directory, a FIFO,

@@ -173,7 +173,11 @@ Expected<HandModel> HandModel::load(const std::string& path) {
 Status HandModel::save(const std::string& path) const {
   const HandModelSpec& s = spec();
   try {
-    cv::FileStorage out(path, cv::FileStorage::WRITE);
+    // The format by name, never by OpenCV's guess from the extension: "X.xml" was written as
+    // XML, which load() does not read (issue 21 defect 8).
+    const bool json = path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0;
+    cv::FileStorage out(path, cv::FileStorage::WRITE | (json ? cv::FileStorage::FORMAT_JSON
+                                                             : cv::FileStorage::FORMAT_YAML));
     if (!out.isOpened()) return ioError(path + ": cannot open for writing");
     out.writeComment(
         "hotrack hand model: right-hand geometry in mm at scale 1 (a left hand is its mirror "

@@ -658,8 +658,9 @@ SequenceInfo BenchmarkScript::sequenceInfo(const BenchmarkOptions& options) cons
   info.hand_scale = impl_->model.scale();
   info.has_hand_scale = true;
   info.object = impl_->object;
-  info.has_hsv = true;
-  internal::hsvRangeOfColor(impl_->object_bgr, &info.hsv_low, &info.hsv_high);
+  // The object's colour range only with the colour images it is found in.
+  info.has_hsv = options.write_color;
+  if (info.has_hsv) internal::hsvRangeOfColor(impl_->object_bgr, &info.hsv_low, &info.hsv_high);
   info.frames =
       options.frames > 0 ? options.frames : static_cast<int>(std::lround(duration() * options.fps));
   return info;

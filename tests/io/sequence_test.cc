@@ -115,6 +115,20 @@ TEST(SequenceRoundTrip, WithoutOptionalFolders) {
   EXPECT_TRUE(frame.view().color.empty());
 }
 
+// The object's colour range with no colour images: refused when the sequence is opened, naming
+// the keys and the folder, not at every track() (issue 21 defect 8).
+TEST(SequenceReader, AColourRangeWithoutColourImagesIsRefused) {
+  TempDir dir("hsv_no_color");
+  ASSERT_TRUE(hotrack_test::writeTestSequence(dir.path()).ok());
+  std::filesystem::remove_all(dir.path() + "/color");
+  auto source = hotrack::ImageSequenceSource::open(dir.path());
+  ASSERT_FALSE(source.ok());
+  EXPECT_EQ(source.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(source.status().message().find("hsv_low"), std::string::npos);
+  EXPECT_NE(source.status().message().find("/color/ is missing"), std::string::npos)
+      << source.status().message();
+}
+
 TEST(SequenceReader, EveryBrokenSequenceIsRejectedWithAMessageNamingTheProblem) {
   for (const hotrack_test::BrokenSequenceCase& c : hotrack_test::brokenSequenceCases()) {
     SCOPED_TRACE(c.name);

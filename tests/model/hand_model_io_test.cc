@@ -57,6 +57,18 @@ TEST(HandModelFile, RoundTripIsExact) {
   }
 }
 
+// Whatever the name ends in, save() writes what load() reads (YAML, or JSON for .json):
+// "hand.xml" was written as XML, which load() refuses (issue 21 defect 8).
+TEST(HandModelFile, AnyFileNameSavesAFileTheLoaderReads) {
+  TempDir dir("hand_model_names");
+  for (const char* name : {"hand.xml", "hand.txt", "hand", "hand.yml", "hand.JSON"}) {
+    const std::string path = dir.file(name);
+    ASSERT_TRUE(HandModel().save(path).ok()) << name;
+    Expected<HandModel> loaded = HandModel::load(path);
+    EXPECT_TRUE(loaded.ok()) << name << ": " << loaded.status().toString();
+  }
+}
+
 TEST(HandModelFile, SaveToAnUnwritablePathFails) {
   const Status s = HandModel().save("/nonexistent-dir/hand.yaml");
   EXPECT_FALSE(s.ok());

@@ -124,7 +124,7 @@ hotrack::SequenceInfo testSequenceInfo(const TestSequenceOptions& options) {
   info.hand_scale = 1.1;
   info.object.shape = hotrack::ObjectShape::kBox;
   info.object.size_mm = Eigen::Vector3d(60, 40, 100);
-  info.has_hsv = true;
+  info.has_hsv = options.color;  // a colour range needs the colour images
   info.hsv_low = {100, 120, 60};
   info.hsv_high = {130, 255, 255};
   return info;
