@@ -59,3 +59,25 @@ endif()
 if(HOTRACK_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
+
+# Python bindings (python/, docs/python.md): on at top level when pybind11 (Debian pybind11-dev),
+# Python 3's headers (python3-dev) and NumPy (python3-numpy) are found; off as a subproject
+# (add_subdirectory) unless asked for. Debian's /usr/bin/python3 is preferred over whatever
+# `python3` is first on PATH (a pyenv shim, say); -DPython3_EXECUTABLE=... chooses another.
+set(_hotrack_python_default OFF)
+if(HOTRACK_IS_TOP_LEVEL OR HOTRACK_PYTHON)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 3.8 QUIET COMPONENTS Interpreter Development.Module NumPy)
+  if(Python3_FOUND)
+    find_package(pybind11 2.6 CONFIG QUIET)
+  endif()
+  if(HOTRACK_IS_TOP_LEVEL AND Python3_FOUND AND pybind11_FOUND)
+    set(_hotrack_python_default ON)
+  endif()
+endif()
+option(HOTRACK_PYTHON "Build the Python bindings (python/)" ${_hotrack_python_default})
+if(HOTRACK_PYTHON)
+  add_subdirectory(python)
+endif()

@@ -15,6 +15,8 @@ packages=(
   nlohmann-json3-dev  # summary.json and eval --json; tinygltf's JSON parser
   libtinygltf-dev  # tiny_gltf.h: the skinned glTF hand mesh (src/sim/mesh_hand.cc)
   libopenni2-dev  # the OpenNI2 capture example (examples/openni2), optional for the library
+  pybind11-dev python3-dev python3-numpy  # the Python bindings (python/, docs/python.md)
+  python3-pytest  # their tests (ctest python/pytest)
 )
 
 missing=()
