@@ -24,6 +24,8 @@
 #define HOTRACK_FOREST_IO_LITTLE_ENDIAN_HOST 1
 #endif
 
+#include "io/file_check.h"
+
 namespace fs = std::filesystem;
 
 namespace hotrack::internal {
@@ -423,9 +425,9 @@ Expected<Forest> loadForest(const std::string& path) {
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
   if (status.type() == fs::file_type::not_found) return notFound(path + ": no such forest file");
-  if (ec) return ioError(path + ": cannot be read (" + ec.message() + ")");
-  if (status.type() == fs::file_type::directory)
-    return ioError(path + ": is a directory, not a forest file");
+  // A directory, FIFO, socket, link loop or unreadable file, each by name (issue 21 defect 8:
+  // a FIFO said "cannot be read (Operation not supported)").
+  HOTRACK_RETURN_IF_ERROR(checkReadableFile(path, "forest file"));
   const std::uintmax_t bytes = fs::file_size(path, ec);
   if (ec) return ioError(path + ": cannot be read (" + ec.message() + ")");
   if (bytes > kForestMaxFileBytes)

@@ -5,6 +5,7 @@
 #include "forest/forest_io.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <atomic>
@@ -547,6 +548,13 @@ TEST(ForestFile, LoadNamesAMissingFileAndADirectory) {
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.status().code(), StatusCode::kIoError);
   EXPECT_NE(r.status().message().find("is a directory"), std::string::npos);
+
+  // A FIFO is named as one, and not read (which would block).
+  const std::string fifo = dir.file("fifo.htf");
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  r = loadForest(fifo);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.status().message().find("FIFO"), std::string::npos) << r.status().message();
 }
 
 TEST(ForestFile, LoadNamesAnUnreadableFile) {
