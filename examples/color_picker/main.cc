@@ -116,6 +116,20 @@ struct Picker {
   }
 };
 
+// A range that takes in much of the picture picks the background along with the object: the
+// tracker would take the table or a wall for the object (issue 21 defect 8: a pick that
+// selected 86 % of the image said nothing).
+constexpr double kWarnShare = 0.25;
+void warnIfBroad(int inside, int total) {
+  if (total > 0 && inside > kWarnShare * total) {
+    std::fprintf(stderr,
+                 "color_picker: warning: %.0f %% of the picture is in this range (more than "
+                 "%.0f %%): it picks the background too; pick a smaller region of the object, or "
+                 "one with a more distinct colour\n",
+                 100.0 * inside / total, 100.0 * kWarnShare);
+  }
+}
+
 void onMouse(int event, int x, int y, int, void* data) {
   Picker& p = *static_cast<Picker*>(data);
   if (event == cv::EVENT_LBUTTONDOWN) p.down = cv::Point(x, y);
@@ -128,6 +142,7 @@ void onMouse(int event, int x, int y, int, void* data) {
     cv::Mat preview;
     const int inside = maskPreview(p.image, *p.range, &preview);
     std::printf("  %d of %d pixels in range\n", inside, p.image.cols * p.image.rows);
+    warnIfBroad(inside, p.image.cols * p.image.rows);
     cv::imshow("color_picker: pixels in range", preview);
   }
   p.down = cv::Point(-1, -1);
@@ -192,6 +207,9 @@ int main(int argc, char** argv) {
                                             picker.box, picker.box);
     const cv::Point centre = at ? *at : (region.tl() + region.br()) / 2;
     if (!picker.pick(region, centre)) return 1;
+    cv::Mat preview;
+    warnIfBroad(maskPreview(picker.image, *picker.range, &preview),
+                picker.image.cols * picker.image.rows);
   } else {
     const char* display = std::getenv("DISPLAY");
     if (display == nullptr || display[0] == '\0')
@@ -217,6 +235,7 @@ int main(int argc, char** argv) {
     if (!cv::imwrite(mask_path, preview)) return fail("cannot write " + mask_path);
     std::printf("mask: %d of %d pixels in range -> %s\n", inside,
                 picker.image.cols * picker.image.rows, mask_path.c_str());
+    warnIfBroad(inside, picker.image.cols * picker.image.rows);
   }
   return 0;
 }
