@@ -16,7 +16,19 @@
 // After the run the binary prints `energy-floor-ratio 94x600: R`, R = CPU time per iteration of
 // alignment/gradient/94x600 over exp_floor/94x600 (scripts read this line). Every E_a benchmark
 // also carries a "floor_ratio" counter, timed inside the benchmark against the floor in
-// alternating rounds, so the ratio is in the JSON output too. The kernel target that ran is the
+// alternating rounds, so the ratio is in the JSON output too.
+//
+// E_d has its own floor, coverage_exp_floor: expSum over N_dh · 30 lanes, N_dh rounded up to
+// DataMixture::kPadding (16, the widest target's vector; the kernel runs over whole vectors of
+// data, one exp per model Gaussian). That is what E_d would evaluate without its early-out for
+// data inside some Gaussian's σ; those skip the exps, so "data_outside" counts the data that do
+// not (by a double-precision test here) and "floor_ratio_evaluated" is the floor ratio over
+// only the exps of those. The binary also prints `coverage-floor-ratio 94x600: R` for
+// coverage/gradient/94x600 over coverage_exp_floor/94x600, and every coverage benchmark
+// carries "floor_ratio" (against N_dh · 30) like E_a's. At 94x600 (191 hand data) posing the
+// scene with its Jacobians and chaining the gradient (breakdown/scene_prepare/gradient,
+// kinematics/gradient_chain) cost about 1.8 floors by themselves; breakdown/coverage_kernel
+// times E_d's kernel alone, with the same counters. The kernel target that ran is the
 // context entry "kernel_target"; HOTRACK_KERNEL_TARGET=AVX2 (or SSE4, …) forces another.
 #include <benchmark/benchmark.h>
 #include <strings.h>
@@ -36,6 +48,7 @@
 #include <utility>
 #include <vector>
 
+#include "energy/coverage_kernel.h"
 #include "energy/pair_kernels.h"
 #include "energy/posed_scene.h"
 #include "hotrack/energy.h"
@@ -70,6 +83,8 @@ struct Scene {
   std::int64_t alignment_pairs = 0;  // E_a's Gaussian pairs (see the top of the file)
   std::int64_t alignment_lanes = 0;  // E_a's exp evaluations, padding included: the floor's n
   std::int64_t semantic_pairs = 0;   // E_s's: data–model only
+  std::int64_t coverage_lanes = 0;   // E_d's exp lanes without its early-out: the floor's n
+  int coverage_outside = 0;          // hand data inside no hand Gaussian's σ (these reach exp)
 };
 
 hotrack::ScenePose makePose(const hotrack::HandModel& model) {
@@ -183,6 +198,14 @@ std::unique_ptr<Scene> buildScene(int model_count, int data_count) {
   s->alignment_lanes = std::int64_t(h) * (padded(h) + padded(nh)) +
                        std::int64_t(object_count) * (padded(object_count) + padded(no));
   s->semantic_pairs = std::int64_t(h) * nh + std::int64_t(object_count) * no;
+  s->coverage_lanes = std::int64_t(padded(nh)) * h;
+  for (int j = 0; j < nh; ++j) {
+    const Eigen::Vector3d d(s->hand_data.x()[j], s->hand_data.y()[j], s->hand_data.z()[j]);
+    bool inside = false;
+    for (const hotrack::IsotropicGaussian& g : kinematics.gaussians)
+      inside = inside || (d - g.mean).squaredNorm() <= g.sigma * g.sigma;
+    s->coverage_outside += !inside;
+  }
   return s;
 }
 
@@ -264,29 +287,37 @@ double threadCpuSeconds() {
   return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
-// The term's time over the floor's at the same lanes, measured directly: alternating rounds of
+// The time of run() over the floor's at `lanes` exps, measured directly: alternating rounds of
 // each, about 1 ms apiece, the fastest round of each (least disturbed by other processes).
-double directFloorRatio(EnergyTerm* term, const Scene& s, double* gradient) {
-  const std::vector<float>& x = floorInput(s.alignment_lanes);
+template <typename Run>
+double directFloorRatio(Run&& run, std::int64_t lanes) {
+  const std::vector<float>& x = floorInput(lanes);
   const int n = static_cast<int>(x.size());
-  double value = 0;
   double t0 = threadCpuSeconds();
-  (void)term->evaluate(s.inputs, s.pose, &value, gradient);
+  run();
   const double once = std::max(threadCpuSeconds() - t0, 1e-7);
   const int reps = std::max(1, static_cast<int>(1e-3 / once));
   double best_term = 1e30, best_floor = 1e30;
   for (int round = 0; round < 5; ++round) {
     t0 = threadCpuSeconds();
-    for (int r = 0; r < reps; ++r) {
-      (void)term->evaluate(s.inputs, s.pose, &value, gradient);
-      benchmark::DoNotOptimize(value);
-    }
+    for (int r = 0; r < reps; ++r) run();
     best_term = std::min(best_term, threadCpuSeconds() - t0);
     t0 = threadCpuSeconds();
     for (int r = 0; r < reps; ++r) benchmark::DoNotOptimize(hotrack::internal::expSum(x.data(), n));
     best_floor = std::min(best_floor, threadCpuSeconds() - t0);
   }
   return best_term / std::max(best_floor, 1e-12);
+}
+
+// E_d's floor ratios (see the top of the file) and its count of data outside the model.
+template <typename Run>
+void setCoverageFloorCounters(benchmark::State& state, const Scene& s, Run&& run) {
+  state.counters["floor_ratio"] = directFloorRatio(run, s.coverage_lanes);
+  // The exps the early-out leaves: whole vectors of outside data (16 lanes, as above).
+  const std::int64_t evaluated =
+      std::int64_t(padded(s.coverage_outside)) * hotrack::kHandNumGaussians;
+  if (evaluated > 0) state.counters["floor_ratio_evaluated"] = directFloorRatio(run, evaluated);
+  state.counters["data_outside"] = double(s.coverage_outside);
 }
 
 void BM_Term(benchmark::State& state, Term kind, bool with_gradient, int model, int data) {
@@ -304,7 +335,14 @@ void BM_Term(benchmark::State& state, Term kind, bool with_gradient, int model, 
     state.SkipWithError(status.toString().c_str());
     return;
   }
-  if (kind == Term::kAlignment) state.counters["floor_ratio"] = directFloorRatio(term.get(), s, g);
+  auto evaluate = [&] {
+    (void)term->evaluate(s.inputs, s.pose, &value, g);
+    benchmark::DoNotOptimize(value);
+  };
+  if (kind == Term::kAlignment) {
+    state.counters["floor_ratio"] = directFloorRatio(evaluate, s.alignment_lanes);
+  }
+  if (kind == Term::kCoverage) setCoverageFloorCounters(state, s, evaluate);
   for (auto _ : state) {
     benchmark::DoNotOptimize(term->evaluate(s.inputs, s.pose, &value, g));
     benchmark::DoNotOptimize(value);
@@ -314,13 +352,14 @@ void BM_Term(benchmark::State& state, Term kind, bool with_gradient, int model, 
   setPairCounters(state, pairsOf(kind, s));
 }
 
-void BM_ExpFloor(benchmark::State& state, int model, int data) {
+// The floor of E_a (coverage false) or of E_d (true): expSum over the term's exp lanes.
+void BM_ExpFloor(benchmark::State& state, int model, int data, bool coverage) {
   const Scene& s = sceneFor(model, data);
-  const std::vector<float>& x = floorInput(s.alignment_lanes);
+  const std::vector<float>& x = floorInput(coverage ? s.coverage_lanes : s.alignment_lanes);
   const int n = static_cast<int>(x.size());
   for (auto _ : state) benchmark::DoNotOptimize(hotrack::internal::expSum(x.data(), n));
   state.counters["exps"] = double(n);
-  setPairCounters(state, s.alignment_pairs);
+  setPairCounters(state, coverage ? pairsOf(Term::kCoverage, s) : s.alignment_pairs);
 }
 
 // Where E_a's time goes: its kernel calls alone on an already posed scene (all four, or the two
@@ -353,6 +392,31 @@ void BM_AlignmentKernels(benchmark::State& state, bool with_gradient, bool model
     benchmark::ClobberMemory();
   }
   setPairCounters(state, pairs);
+}
+
+// E_d's kernel alone on an already posed scene: the term's time less posing and chaining.
+void BM_CoverageKernel(benchmark::State& state, bool with_gradient) {
+  const Scene& s = sceneFor(kGoalModel, kGoalData);
+  hotrack::internal::PosedScene scene;
+  if (!scene.prepare(s.inputs, s.pose, false).ok()) {
+    state.SkipWithError("prepare failed");
+    return;
+  }
+  const hotrack::internal::GaussianArrays data = scene.handData();
+  const hotrack::EnergyOptions options;
+  const double c = options.coverage_outlier_mm;
+  hotrack::internal::CoverageSums sums;
+  auto run = [&] {
+    hotrack::internal::coverageSums(data, scene.hand().gaussians.data(),
+                                    options.coverage_softness_mm, c * c, with_gradient, &sums);
+    benchmark::DoNotOptimize(sums);
+  };
+  setCoverageFloorCounters(state, s, run);
+  for (auto _ : state) {
+    run();
+    benchmark::ClobberMemory();
+  }
+  setPairCounters(state, pairsOf(Term::kCoverage, s));
 }
 
 void BM_ScenePrepare(benchmark::State& state, bool with_jacobians) {
@@ -431,10 +495,11 @@ void registerAll() {
         RegisterBenchmark(name.c_str(), BM_Term, t.term, grad, m, n)->Unit(benchmark::kMicrosecond);
       });
     }
-    if (t.term == Term::kAlignment) {
-      each_size([](int m, int n, const std::string& size) {
-        RegisterBenchmark(("exp_floor/" + size).c_str(), BM_ExpFloor, m, n)
-            ->Unit(benchmark::kMicrosecond);
+    if (t.term == Term::kAlignment || t.term == Term::kCoverage) {
+      const bool coverage = t.term == Term::kCoverage;
+      each_size([coverage](int m, int n, const std::string& size) {
+        const std::string name = (coverage ? "coverage_exp_floor/" : "exp_floor/") + size;
+        RegisterBenchmark(name.c_str(), BM_ExpFloor, m, n, coverage)->Unit(benchmark::kMicrosecond);
       });
     }
   }
@@ -459,6 +524,10 @@ void registerAll() {
       ->Unit(benchmark::kMicrosecond);
   RegisterBenchmark(("breakdown/alignment_model_model/gradient/" + goal).c_str(),
                     BM_AlignmentKernels, true, true)
+      ->Unit(benchmark::kMicrosecond);
+  RegisterBenchmark(("breakdown/coverage_kernel/value/" + goal).c_str(), BM_CoverageKernel, false)
+      ->Unit(benchmark::kMicrosecond);
+  RegisterBenchmark(("breakdown/coverage_kernel/gradient/" + goal).c_str(), BM_CoverageKernel, true)
       ->Unit(benchmark::kMicrosecond);
   RegisterBenchmark(("breakdown/scene_prepare/value/" + goal).c_str(), BM_ScenePrepare, false)
       ->Unit(benchmark::kMicrosecond);
@@ -577,6 +646,13 @@ int main(int argc, char** argv) {
     std::printf("energy-floor-ratio %s: %.2f\n", goal.c_str(), term / floor);
   } else {
     std::printf("energy-floor-ratio %s: unavailable (filtered)\n", goal.c_str());
+  }
+  const double coverage = reporter.cpuTime("coverage/gradient/" + goal);
+  const double coverage_floor = reporter.cpuTime("coverage_exp_floor/" + goal);
+  if (coverage > 0 && coverage_floor > 0) {
+    std::printf("coverage-floor-ratio %s: %.2f\n", goal.c_str(), coverage / coverage_floor);
+  } else {
+    std::printf("coverage-floor-ratio %s: unavailable (filtered)\n", goal.c_str());
   }
   return 0;
 }

@@ -144,7 +144,7 @@ struct HOTRACK_EXPORT EnergyInputs {
 HOTRACK_EXPORT double dataSelfOverlap(const DataMixture* hand_data,
                                       const DataMixture* object_data);
 
-/// How the pair loops of E_a and E_s are computed.
+/// How the pair loops of E_a and E_s, and E_d's loop over data and hand Gaussians, are computed.
 enum class EnergyPrecision {
   kFast,       ///< single-precision SIMD kernels, dispatched at run time (default)
   kReference,  ///< plain double-precision loops: slow, for checking the fast ones
@@ -354,6 +354,7 @@ class HOTRACK_EXPORT DataCoverageTerm final : public EnergyTerm {
 
  private:
   double tau_, c2_;
+  EnergyPrecision precision_;
 };
 
 /// The largest weight EnergyWeights::validate accepts: far above any useful weight (the largest

@@ -7,6 +7,7 @@
 #include "segmentation/option_check.h"
 #include "energy/pair_kernels.h"
 #include "energy/posed_scene.h"
+#include "energy/self_overlap.h"
 #include "hotrack/energy.h"
 
 namespace hotrack {
@@ -111,18 +112,14 @@ Status EnergyInputs::validate() const {
 }
 
 double dataSelfOverlap(const DataMixture* hand_data, const DataMixture* object_data) {
-  // Reused per thread: the tracker calls this once per frame and must not allocate then.
-  thread_local std::vector<double> row_values;
+  // Only pairs within reach of each other (energy/self_overlap.h): the tracker calls this once
+  // per frame, and all pairs cost O(n²): 13 ms at 4.9k Gaussians, 90 ms at 12.8k (a 640×480
+  // frame without QuadtreeOptions::max_leaves), against 1.5 and 6.4 ms over the grid
+  // (benchmarks/self_overlap_bench.cc). No allocation once the thread has seen its largest
+  // mixture.
   double total = 0;
-  for (const DataMixture* m : {hand_data, object_data}) {
-    const internal::GaussianArrays a = internal::dataArrays(m);
-    if (a.count == 0) continue;
-    // Grown in large steps, so a hand that comes closer does not reallocate every frame.
-    if (row_values.size() < std::size_t(a.count))
-      row_values.resize(std::max<std::size_t>({std::size_t(a.count), 2 * row_values.size(), 4096}));
-    internal::overlapRows(a, a, row_values.data(), nullptr);
-    for (int i = 0; i < a.count; ++i) total += double(a.weight[i]) * row_values[std::size_t(i)];
-  }
+  for (const DataMixture* m : {hand_data, object_data})
+    total += internal::selfOverlapGrid(internal::dataArrays(m));
   return total;
 }
 

@@ -1,5 +1,7 @@
 #include "energy/reference_kernels.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "hotrack/data_mixture.h"
@@ -78,6 +80,54 @@ void semanticRowsReference(const GaussianArrays& rows, const std::uint8_t* row_l
       grad[3 * i] = gx;
       grad[3 * i + 1] = gy;
       grad[3 * i + 2] = gz;
+    }
+  }
+}
+
+void coverageSumsReference(const GaussianArrays& data, const IsotropicGaussian* model, double tau,
+                           double c2, bool with_gradient, CoverageSums* out) {
+  *out = CoverageSums();
+  // Gaussians whose gap exceeds the smallest by more than this add < e⁻³⁰ to the soft
+  // minimum's sum: skipped, in the value and the gradient alike.
+  const double skip = 30.0 * tau;
+  std::array<double, kHandNumGaussians> gap{}, dist{}, share{};
+  for (int j = 0; j < data.count; ++j) {
+    const Eigen::Vector3d d(data.x[j], data.y[j], data.z[j]);
+    // Inside some Gaussian's σ: s_j <= min_i g_ij <= 0 costs nothing (a third of a rendered
+    // frame's data at the true pose), so this is tested first, on squared distances, stopping
+    // at the first.
+    bool inside = false;
+    for (int i = 0; i < kHandNumGaussians && !inside; ++i) {
+      const IsotropicGaussian& g = model[i];
+      dist[std::size_t(i)] = (d - g.mean).squaredNorm();
+      inside = dist[std::size_t(i)] <= g.sigma * g.sigma;
+    }
+    if (inside) continue;
+    double m = HUGE_VAL;
+    for (int i = 0; i < kHandNumGaussians; ++i) {
+      dist[std::size_t(i)] = std::sqrt(dist[std::size_t(i)]);
+      gap[std::size_t(i)] = dist[std::size_t(i)] - model[i].sigma;
+      m = std::min(m, gap[std::size_t(i)]);
+    }
+    double sum = 0;
+    for (int i = 0; i < kHandNumGaussians; ++i) {
+      const double over = gap[std::size_t(i)] - m;
+      share[std::size_t(i)] = over > skip ? 0.0 : std::exp(-over / tau);
+      sum += share[std::size_t(i)];
+    }
+    const double s = m - tau * std::log(sum);
+    if (s <= 0.0) continue;
+    const double q = s * s + c2;
+    out->value += c2 * s * s / q;
+    if (!with_gradient) continue;
+    // ∂ρ/∂s = 2 s c⁴ / q²; ∂s/∂μ_i = share_i / sum · (μ_i − d) / |μ_i − d|.
+    const double ds = 2.0 * s * c2 * c2 / (q * q) / sum;
+    for (int i = 0; i < kHandNumGaussians; ++i) {
+      const double r = dist[std::size_t(i)];
+      if (share[std::size_t(i)] == 0.0 || r <= 0.0) continue;
+      const double k = ds * share[std::size_t(i)] / r;
+      const Eigen::Vector3d& mu = model[i].mean;
+      for (int a = 0; a < 3; ++a) out->grad[std::size_t(3 * i + a)] += k * (mu[a] - d[a]);
     }
   }
 }

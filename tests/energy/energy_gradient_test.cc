@@ -17,9 +17,10 @@
 //    (ProductionEqualsDouble);
 //  * direct: checkGradient on the library's terms themselves. The parameter priors E_p, E_t,
 //    E_c, E_o read the double pose: steps 1e-2 mm / 1e-4 rad (E_c: the defaults), tolerance
-//    1e-6 with a floor of 1e-4 of the largest component (E_d, which reads the double means
-//    too, at 1e-5: its hinge). E_a, E_s and the combined
-//    energies, both precisions: steps 0.1 mm / 1e-3 rad (a point 100 mm from the wrist moves
+//    1e-6 with a floor of 1e-4 of the largest component (E_d's double reference loop, which
+//    reads the double means too, at 1e-5: its hinge). E_a, E_s, the combined energies (both
+//    precisions) and E_d's float kernel (kFast: it rounds the means to float like E_a's, the
+//    same noise): steps 0.1 mm / 1e-3 rad (a point 100 mm from the wrist moves
 //    0.1 mm: rounding noise ~3e-4 of the gradient, truncation ~h²/6s < 1e-4 with s = σ_i² + σ_j²
 //    >= ~10 mm², and few E_s pairs cross the r_max kink within a step), a floor of 1e-2 of the
 //    largest component and tolerance 3e-2; in addition the error relative to the largest
@@ -120,15 +121,16 @@ std::unique_ptr<EnergyTerm> makeTerm(const std::string& name, EnergyPrecision pr
   return e.ok() ? std::unique_ptr<EnergyTerm>(std::move(*e)) : nullptr;
 }
 
-// Terms whose pair loops run in the chosen precision.
-bool usesKernels(const std::string& name) {
-  return name != "joint_limits" && name != "temporal" && name != "contact" && name != "occlusion" &&
-         name != "coverage";
+// Terms whose loops run in float kernels at this precision: the pair terms in both (their
+// reference loops read the means rounded to float too), E_d in kFast only.
+bool usesKernels(const std::string& name, EnergyPrecision precision) {
+  if (name == "coverage") return precision == EnergyPrecision::kFast;
+  return name != "joint_limits" && name != "temporal" && name != "contact" && name != "occlusion";
 }
 
-GradientCheckOptions checkOptions(const std::string& term) {
+GradientCheckOptions checkOptions(const std::string& term, EnergyPrecision precision) {
   GradientCheckOptions o;
-  if (!usesKernels(term)) {
+  if (!usesKernels(term, precision)) {
     // E_p, E_o and E_t are quadratic in the translations and angles, and E_t's rotation log is
     // smooth at the scale of 0.1 rad: steps 10× the defaults cut the rounding noise of E
     // (~1e-16 · E / h) tenfold at no truncation cost. E_c is quartic in the means and up to
@@ -212,7 +214,7 @@ TEST_P(GradientCheck, MatchesCentralDifferences) {
   const GradientCase c = GetParam();
   std::unique_ptr<EnergyTerm> term = makeTerm(c.term, c.precision);
   ASSERT_NE(term, nullptr);
-  const GradientCheckOptions options = checkOptions(c.term);
+  const GradientCheckOptions options = checkOptions(c.term, c.precision);
   for (SceneKind kind : {SceneKind::kRendered, SceneKind::kRandom}) {
     const auto& list = scenesOf(kind);
     double worst = 0, worst_scale = 0;
@@ -229,7 +231,7 @@ TEST_P(GradientCheck, MatchesCentralDifferences) {
                                     << list[si]->name << " state " << k << "\n"
                                     << report->summary();
         const double scale = scaleRelativeError(*report);
-        EXPECT_LE(scale, usesKernels(c.term) ? kScaleTolerance
+        EXPECT_LE(scale, usesKernels(c.term, c.precision)    ? kScaleTolerance
                          : c.term == std::string("coverage") ? 1e-5
                                                              : 1e-6)
             << c.term << " on " << list[si]->name << " state " << k << "\n"
@@ -654,7 +656,7 @@ TEST(EnergyPaths, StepAlongNegativeGradientLowersEnergy) {
 
 TEST(EnergyPrecisions, FastAgreesWithReference) {
   ASSERT_TRUE(scenes().error.empty()) << scenes().error;
-  for (const char* name : {"alignment", "semantic", "align", "label", "val"}) {
+  for (const char* name : {"alignment", "semantic", "coverage", "align", "label", "val"}) {
     std::unique_ptr<EnergyTerm> fast = makeTerm(name, EnergyPrecision::kFast);
     std::unique_ptr<EnergyTerm> reference = makeTerm(name, EnergyPrecision::kReference);
     ASSERT_NE(fast, nullptr);
