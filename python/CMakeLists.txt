@@ -38,7 +38,8 @@ if(NOT DEFINED HOTRACK_PYTHON_INSTALL_DIR)
       "Where cmake --install puts the Python package hotrack, relative to the prefix")
 endif()
 # The installed module finds the installed libhotrack.so from where it lies; a copy of
-# libhotrack.so.<major> put next to it (the setuptools build, python/setup.py) is found too.
+# libhotrack.so.<major> put next to it (the wheel, python/build_backend/hotrack_build.py) is
+# found too.
 file(RELATIVE_PATH _hotrack_python_to_lib
      /${HOTRACK_PYTHON_INSTALL_DIR}/hotrack /${CMAKE_INSTALL_LIBDIR})
 set_target_properties(hotrack_python PROPERTIES
@@ -92,6 +93,15 @@ if(HOTRACK_BUILD_TESTS)
     LABELS python
     ENVIRONMENT "${_hotrack_python_env}"
     TIMEOUT 300)
+  # `pip install .` from the repository into a fresh venv, then a sequence tracked from outside
+  # it (python/tools/check_pip_install.py; it reuses this build directory).
+  add_test(NAME python/pip_install
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_pip_install.py
+                   --build-dir ${PROJECT_BINARY_DIR})
+  set_tests_properties(python/pip_install PROPERTIES
+    LABELS "python;packaging"
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1"
+    TIMEOUT 600)
   # The example runs on a short generated sequence (plots only where matplotlib is installed).
   add_test(NAME python/example_track_and_plot
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/track_and_plot.py

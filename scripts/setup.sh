@@ -16,6 +16,7 @@ packages=(
   libtinygltf-dev  # tiny_gltf.h: the skinned glTF hand mesh (src/sim/mesh_hand.cc)
   libopenni2-dev  # the OpenNI2 capture example (examples/openni2), optional for the library
   pybind11-dev python3-dev python3-numpy  # the Python bindings (python/, docs/python.md)
+  python3-venv  # pip install . into a fresh environment (ctest python/pip_install)
   python3-pytest  # their tests (ctest python/pytest)
 )
 

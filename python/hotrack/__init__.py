@@ -20,7 +20,7 @@ from __future__ import annotations
 import os as _os
 from typing import Any, Dict, Iterable, List, Optional
 
-# A wheel (python/setup.py) carries the trained forests in hotrack/forest; the library finds
+# A wheel (pip install ., python/build_backend) carries the trained forests in hotrack/forest; the library finds
 # them through HOTRACK_FOREST_DIR unless that is set already (docs/forest.md).
 _FOREST_DIR = _os.path.join(_os.path.dirname(_os.path.abspath(__file__)), "forest")
 if "HOTRACK_FOREST_DIR" not in _os.environ and _os.path.isdir(_FOREST_DIR):
