@@ -136,9 +136,33 @@ def _build_dir(config_settings):
         return tempfile.mkdtemp(prefix="hotrack-build-")
 
 
-def _run(command):
+def _build_env():
+    """The environment for CMake and the compiler: without pip's build isolation, whose
+    PYTHONPATH (and sitecustomize) hides the system's site-packages, where Debian's numpy and
+    pybind11 are, from any Python that CMake starts."""
+    env = dict(os.environ)
+    for key in ("PYTHONPATH", "PYTHONNOUSERSITE", "PYTHONHOME", "PYTHONSAFEPATH"):
+        env.pop(key, None)
+    return env
+
+
+def _python_for_cmake(env):
+    """This interpreter when it (outside the isolation) imports numpy, which FindPython3's NumPy
+    component needs; else the interpreter the virtual environment was made from (the same
+    version and ABI, so the module built is the same)."""
+    candidates = [sys.executable, getattr(sys, "_base_executable", sys.executable)]
+    for python in candidates:
+        probe = subprocess.run([python, "-c", "import numpy"], env=env, capture_output=True)
+        if probe.returncode == 0:
+            return python
+    raise RuntimeError("hotrack_build: numpy is needed to build the bindings and neither "
+                       f"{' nor '.join(dict.fromkeys(candidates))} imports it (Debian: apt-get "
+                       "install python3-numpy, and make the venv with --system-site-packages)")
+
+
+def _run(command, env):
     print("hotrack_build:", " ".join(shlex.quote(c) for c in command), file=sys.stderr, flush=True)
-    subprocess.run(command, check=True)
+    subprocess.run(command, check=True, env=env)
 
 
 def _cmake_build(config_settings, stage):
@@ -148,14 +172,15 @@ def _cmake_build(config_settings, stage):
                            "scripts/setup.sh installs everything the build needs)")
     build_dir = _build_dir(config_settings)
     jobs = _setting(config_settings, "jobs", "HOTRACK_BUILD_JOBS") or str(os.cpu_count() or 1)
+    env = _build_env()
     if not os.path.exists(os.path.join(build_dir, "CMakeCache.txt")):
         _run(["cmake", "-S", ROOT, "-B", build_dir, "-DCMAKE_BUILD_TYPE=Release",
               "-DHOTRACK_BUILD_TESTS=OFF", "-DHOTRACK_BUILD_BENCHMARKS=OFF",
               "-DHOTRACK_BUILD_TOOLS=OFF", "-DHOTRACK_BUILD_EXAMPLES=OFF",
-              "-DHOTRACK_PYTHON=ON", f"-DPython3_EXECUTABLE={sys.executable}"]
-             + shlex.split(_setting(config_settings, "cmake-args", "HOTRACK_CMAKE_ARGS")))
-    _run(["cmake", "--build", build_dir, "--target", "hotrack_python", "-j", jobs])
-    _run(["cmake", "--install", build_dir, "--component", "python", "--prefix", stage])
+              "-DHOTRACK_PYTHON=ON", f"-DPython3_EXECUTABLE={_python_for_cmake(env)}"]
+             + shlex.split(_setting(config_settings, "cmake-args", "HOTRACK_CMAKE_ARGS")), env)
+    _run(["cmake", "--build", build_dir, "--target", "hotrack_python", "-j", jobs], env)
+    _run(["cmake", "--install", build_dir, "--component", "python", "--prefix", stage], env)
     return build_dir
 
 
