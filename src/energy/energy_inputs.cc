@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "energy/energy_common.h"
-#include "segmentation/option_check.h"
+#include "core/option_check.h"
 #include "energy/pair_kernels.h"
 #include "energy/posed_scene.h"
 #include "energy/self_overlap.h"

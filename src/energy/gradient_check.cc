@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "energy/energy_common.h"
-#include "segmentation/option_check.h"
+#include "core/option_check.h"
 
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {

@@ -15,7 +15,7 @@
 #include "forest/forest_engine.h"
 #include "forest/forest_frame.h"
 #include "forest/forest_io.h"
-#include "segmentation/option_check.h"
+#include "core/option_check.h"
 
 #ifndef HOTRACK_INSTALLED_FOREST_DIR
 #define HOTRACK_INSTALLED_FOREST_DIR ""

@@ -18,7 +18,7 @@
 #include <cstring>
 #include <system_error>
 
-#include "segmentation/option_check.h"
+#include "core/option_check.h"
 
 // Shared by every target's code and the plain code below; foreach_target re-includes this file,
 // hence the guard.

@@ -7,7 +7,7 @@
 
 #include "forest/training_rng.h"
 #include "forest/training_tree.h"
-#include "segmentation/option_check.h"
+#include "core/option_check.h"
 
 namespace hotrack::internal {
 

@@ -11,7 +11,7 @@
 #include "forest/forest_training.h"
 #include "forest/training_rng.h"
 #include "hotrack/sequence.h"
-#include "segmentation/option_check.h"
+#include "core/option_check.h"
 
 namespace hotrack::internal {
 

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "gmm/quadtree.h"
-#include "segmentation/option_check.h"
+#include "core/option_check.h"
 
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "segmentation/option_check.h"
+#include "core/option_check.h"
 
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {

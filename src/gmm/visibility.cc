@@ -8,7 +8,7 @@
 #include <limits>
 #include <string>
 
-#include "segmentation/option_check.h"
+#include "core/option_check.h"
 
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {

@@ -7,7 +7,7 @@
 #include <limits>
 #include <string>
 
-#include "segmentation/option_check.h"
+#include "core/option_check.h"
 #include "optim/optim_common.h"
 
 namespace hotrack {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "segmentation/option_check.h"
+#include "core/option_check.h"
 
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {

@@ -6,7 +6,7 @@
 
 #include "hotrack/segmentation.h"
 #include "segmentation/color_mask.h"
-#include "segmentation/option_check.h"
+#include "core/option_check.h"
 
 namespace hotrack {
 namespace internal {

@@ -8,7 +8,7 @@
 #include "hotrack/segmentation.h"
 #include "segmentation/binary_morphology.h"
 #include "segmentation/color_mask.h"
-#include "segmentation/option_check.h"
+#include "core/option_check.h"
 
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {

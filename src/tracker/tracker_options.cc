@@ -1,8 +1,9 @@
 // TrackerOptions and InitOptions validation, and the status names.
 #include <cmath>
+#include <iterator>
 
 #include "hotrack/tracker.h"
-#include "segmentation/option_check.h"
+#include "core/option_check.h"
 #include "tracker/working_resolution.h"
 
 namespace hotrack {

@@ -1,5 +1,5 @@
-// Helpers for the validate() functions of the input stages: every message names the field, its
-// value and the rule it breaks ("quadtree.cluster_threshold = nan: must be > 0").
+// Helpers for the validate() functions of every module's option structs: each message names the
+// field, its value and the rule it breaks ("quadtree.cluster_threshold = nan: must be > 0").
 #pragma once
 
 #include <cmath>
