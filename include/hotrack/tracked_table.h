@@ -33,6 +33,7 @@
 #include "hotrack/hand_model.h"
 #include "hotrack/pose.h"
 #include "hotrack/status.h"
+#include "hotrack/tracker.h"
 
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {
@@ -65,6 +66,12 @@ struct HOTRACK_EXPORT TrackedRow {
   /// objectCornersLocal()) placed by the pose; absent ones stay nullopt.
   void setObject(const RigidPose& pose,
                  const std::array<std::optional<Eigen::Vector3d>, kNumCorners>& local_corners);
+
+  /// The row `hotrack track` writes for `result` as frame `frame`: its status; with a pose
+  /// (hasPose) the proposal, confidence, fingertips, hand parameters, the object's pose and
+  /// corners, and both proposals' energies ("p0_align", …, TrackedTableLayout::forTracker);
+  /// the stage times always.
+  static TrackedRow fromResult(const TrackResult& result, std::int64_t frame);
 };
 
 /// The names of the energy and stage columns (without their "energy_" and "ms_" prefixes),
@@ -75,6 +82,10 @@ struct HOTRACK_EXPORT TrackedTableLayout {
 
   /// ok, or an error naming the bad name, e.g. "tracked table: energy name 'a,b' …".
   Status validate() const;
+
+  /// The layout `hotrack track` writes: "p0_<name>" for each of kProposalEnergyNames, then
+  /// "p1_<name>"; the stages are kStageNames.
+  static TrackedTableLayout forTracker();
 };
 
 /// The full header of tracked.csv for `layout`, in column order.

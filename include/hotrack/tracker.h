@@ -216,6 +216,9 @@ enum class TrackStatus {
 
 /// "tracked", "initialised", "no_hand", "lost".
 HOTRACK_EXPORT const char* trackStatusName(TrackStatus status);
+/// Whether a result with this status carries a pose: tracked, initialised or lost (the pose
+/// was optimised on this frame); no_hand keeps the last one.
+HOTRACK_EXPORT bool hasPose(TrackStatus status);
 
 /// Every term's unweighted energy for one proposal at its optimum (0 for a term not in use).
 struct ProposalEnergies {
@@ -239,6 +242,21 @@ struct StageTimes {
   double initialise = 0;  ///< automatic initialisation (0 on tracked frames)
   double total = 0;       ///< the whole track() call
 };
+
+/// The names of ProposalEnergies' terms, in the order of tracked.csv's energy columns
+/// (docs/sequence-format.md) and of proposalEnergy()'s index.
+inline constexpr std::array<const char*, 12> kProposalEnergyNames = {
+    "align",    "label",   "val",       "alignment",  "semantic",        "joint_limits",
+    "temporal", "contact", "occlusion", "silhouette", "hand_silhouette", "coverage"};
+/// The term kProposalEnergyNames[i] of `e`; NaN for i outside [0, 12).
+HOTRACK_EXPORT double proposalEnergy(const ProposalEnergies& e, int i);
+
+/// The names of StageTimes' stages, in the order of tracked.csv's ms_ columns and of
+/// stageTime()'s index.
+inline constexpr std::array<const char*, 7> kStageNames = {
+    "segment", "classify", "mixture", "visibility", "optimise", "initialise", "total"};
+/// The stage kStageNames[i] of `t`, ms; NaN for i outside [0, 7).
+HOTRACK_EXPORT double stageTime(const StageTimes& t, int i);
 
 /// N points at the origin.
 template <std::size_t N>

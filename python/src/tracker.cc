@@ -15,13 +15,6 @@ namespace hotrack_py {
 
 namespace {
 
-// ---- optional API (present in some versions of the headers) ----
-template <typename T, typename = void>
-struct HasWorkingCamera : std::false_type {};
-template <typename T>
-struct HasWorkingCamera<T, std::void_t<decltype(std::declval<const T&>().workingCamera())>>
-    : std::true_type {};
-
 // Which tracker each part classifier given from Python serves: a classifier is not thread-safe,
 // so one shared by two trackers (tracking in two threads) is refused.
 std::mutex g_classifier_mutex;
@@ -51,83 +44,16 @@ auto locked(PyTracker& t, F&& f) {
   return f(*t.tracker);
 }
 
-// The energy and stage names of tracked.csv, in the order `hotrack track` writes them.
-const char* const kEnergyNames[] = {"align",     "label",        "val",      "alignment",
-                                    "semantic",  "joint_limits", "temporal", "contact",
-                                    "occlusion", "silhouette",   "hand_silhouette", "coverage"};
-const char* const kStageNames[] = {"segment",  "classify",   "mixture", "visibility",
-                                   "optimise", "initialise", "total"};
-constexpr int kNumEnergies = int(std::size(kEnergyNames));
-constexpr int kNumStages = int(std::size(kStageNames));
+constexpr int kNumEnergies = int(hotrack::kProposalEnergyNames.size());
+constexpr int kNumStages = int(hotrack::kStageNames.size());
 
-double energyValue(const hotrack::ProposalEnergies& e, int i) {
-  const double values[] = {e.align,     e.label,        e.val,      e.alignment,
-                           e.semantic,  e.joint_limits, e.temporal, e.contact,
-                           e.occlusion, e.silhouette,   e.hand_silhouette, e.coverage};
-  return values[i];
-}
-
-double stageValue(const hotrack::StageTimes& t, int i) {
-  const double values[] = {t.segment,  t.classify,   t.mixture, t.visibility,
-                           t.optimise, t.initialise, t.total};
-  return values[i];
-}
-
-bool isTracked(const hotrack::TrackResult& r) {
-  return r.status == hotrack::TrackStatus::kTracked ||
-         r.status == hotrack::TrackStatus::kInitialised || r.status == hotrack::TrackStatus::kLost;
-}
-
-hotrack::TrackedTableLayout defaultLayout() {
-  hotrack::TrackedTableLayout layout;
-  for (int k = 0; k < 2; ++k)
-    for (const char* name : kEnergyNames)
-      layout.energies.push_back("p" + std::to_string(k) + "_" + name);
-  for (const char* name : kStageNames) layout.stages.push_back(name);
-  return layout;
-}
-
-// The row `hotrack track` writes for a result (src/cli/track_command.cc).
-hotrack::TrackedRow rowFromResult(const hotrack::TrackResult& result, std::int64_t frame) {
-  hotrack::TrackedRow row;
-  row.frame = frame;
-  row.status = hotrack::trackStatusName(result.status);
-  if (isTracked(result)) {
-    row.proposal = result.chosen_proposal;
-    row.confidence = result.confidence;
-    for (int f = 0; f < hotrack::kHandNumFingers; ++f)
-      row.fingertips[std::size_t(f)] = result.fingertips[std::size_t(f)];
-    row.hand_params = result.hand_params;
-    if (result.has_object) {
-      row.cam_from_object = result.object;
-      row.corners = result.corners;
-    }
-    for (int k = 0; k < 2; ++k)
-      for (int e = 0; e < kNumEnergies; ++e)
-        row.energies.emplace_back("p" + std::to_string(k) + "_" + kEnergyNames[e],
-                                  energyValue(result.proposals[std::size_t(k)], e));
-  }
-  for (int s = 0; s < kNumStages; ++s)
-    row.stage_ms.emplace_back(kStageNames[s], stageValue(result.ms, s));
-  return row;
-}
+bool isTracked(const hotrack::TrackResult& r) { return hotrack::hasPose(r.status); }
 
 struct PyTableWriter {
   std::unique_ptr<hotrack::TrackedTableWriter> writer;
   bool closed = false;
   std::mutex mutex;
 };
-
-template <typename Tr>
-void bindWorkingCamera(py::class_<PyTracker>& c) {
-  if constexpr (HasWorkingCamera<Tr>::value) {
-    c.def_property_readonly(
-        "working_camera",
-        [](PyTracker& t) { return locked(t, [](Tr& tr) { return tr.workingCamera(); }); },
-        "The camera the input stage works at (options.camera, reduced by a whole factor when "
-        "wider than options.working_width).");
-  }
-}
 
 }  // namespace
 
@@ -144,10 +70,10 @@ void bindTracker(py::module_& m) {
       "track_status_name",
       [](hotrack::TrackStatus s) { return std::string(hotrack::trackStatusName(s)); },
       py::arg("status"), "'tracked', 'initialised', 'no_hand', 'lost'.");
-  m.attr("ENERGY_NAMES") = py::cast(std::vector<std::string>(std::begin(kEnergyNames),
-                                                             std::end(kEnergyNames)));
-  m.attr("STAGE_NAMES") =
-      py::cast(std::vector<std::string>(std::begin(kStageNames), std::end(kStageNames)));
+  m.attr("ENERGY_NAMES") = py::cast(std::vector<std::string>(
+      std::begin(hotrack::kProposalEnergyNames), std::end(hotrack::kProposalEnergyNames)));
+  m.attr("STAGE_NAMES") = py::cast(
+      std::vector<std::string>(std::begin(hotrack::kStageNames), std::end(hotrack::kStageNames)));
 
   {
     using T = hotrack::ProposalEnergies;
@@ -171,7 +97,8 @@ void bindTracker(py::module_& m) {
             "to_dict",
             [](const T& e) {
               py::dict d;
-              for (int i = 0; i < kNumEnergies; ++i) d[kEnergyNames[i]] = energyValue(e, i);
+              for (int i = 0; i < kNumEnergies; ++i)
+                d[hotrack::kProposalEnergyNames[i]] = hotrack::proposalEnergy(e, i);
               d["evaluations"] = e.evaluations;
               return d;
             },
@@ -191,7 +118,8 @@ void bindTracker(py::module_& m) {
             "to_dict",
             [](const T& t) {
               py::dict d;
-              for (int i = 0; i < kNumStages; ++i) d[kStageNames[i]] = stageValue(t, i);
+              for (int i = 0; i < kNumStages; ++i)
+                d[hotrack::kStageNames[i]] = hotrack::stageTime(t, i);
               return d;
             },
             "{stage: ms} in STAGE_NAMES order.");
@@ -242,9 +170,9 @@ void bindTracker(py::module_& m) {
               py::dict d;
               for (int i = 0; i < kNumEnergies; ++i) {
                 py::array_t<double> v(2);
-                v.mutable_at(0) = energyValue(r.proposals[0], i);
-                v.mutable_at(1) = energyValue(r.proposals[1], i);
-                d[kEnergyNames[i]] = v;
+                v.mutable_at(0) = hotrack::proposalEnergy(r.proposals[0], i);
+                v.mutable_at(1) = hotrack::proposalEnergy(r.proposals[1], i);
+                d[hotrack::kProposalEnergyNames[i]] = v;
               }
               return d;
             },
@@ -261,7 +189,8 @@ void bindTracker(py::module_& m) {
         .def_property_readonly(
             "stage_ms", [](const T& r) {
               py::dict d;
-              for (int i = 0; i < kNumStages; ++i) d[kStageNames[i]] = stageValue(r.ms, i);
+              for (int i = 0; i < kNumStages; ++i)
+                d[hotrack::kStageNames[i]] = hotrack::stageTime(r.ms, i);
               return d;
             },
             "{stage: ms}, STAGE_NAMES order.")
@@ -430,7 +359,13 @@ void bindTracker(py::module_& m) {
           "The object model in use (empty: hand only).")
       .def_property_readonly("camera", [](PyTracker& t) { return t.camera; },
                              "The camera whose frames track() takes.");
-  bindWorkingCamera<hotrack::Tracker>(tracker);
+  tracker.def_property_readonly(
+      "working_camera",
+      [](PyTracker& t) {
+        return locked(t, [](hotrack::Tracker& tr) { return tr.workingCamera(); });
+      },
+      "The camera the input stage works at (options.camera, reduced by a whole factor when "
+      "wider than options.working_width).");
 
   // ---- tracked.csv ----
   {
@@ -441,7 +376,7 @@ void bindTracker(py::module_& m) {
     c.def(py::init<>())
         .def_readwrite("energies", &T::energies)
         .def_readwrite("stages", &T::stages)
-        .def_static("default", &defaultLayout,
+        .def_static("default", &hotrack::TrackedTableLayout::forTracker,
                     "The layout `hotrack track` writes: p0_align … p1_coverage, segment … total.")
         .def("validate", [](const T& t) { check(t.validate()); });
   }
@@ -454,8 +389,9 @@ void bindTracker(py::module_& m) {
         .def_static(
             "from_result",
             [](const hotrack::TrackResult& r, const py::object& frame) {
-              return rowFromResult(r, frame.is_none() ? std::max<std::int64_t>(r.frame_index, 0)
-                                                      : frame.cast<std::int64_t>());
+              return hotrack::TrackedRow::fromResult(
+                  r, frame.is_none() ? std::max<std::int64_t>(r.frame_index, 0)
+                                     : frame.cast<std::int64_t>());
             },
             py::arg("result"), py::arg("frame") = py::none(),
             "The row `hotrack track` writes for a result (frame: result.frame_index by default).")
@@ -470,7 +406,9 @@ void bindTracker(py::module_& m) {
             "(5, 3); NaN rows are empty cells.")
         .def_property(
             "corners", [](const T& r) { return optionalPoints(r.corners); },
-            [](T& r, const py::object& v) { r.corners = pointsFromArray<hotrack::kNumCorners>(v, "corners"); },
+            [](T& r, const py::object& v) {
+              r.corners = pointsFromArray<hotrack::kNumCorners>(v, "corners");
+            },
             "(3, 3); NaN rows are empty cells.")
         .def_readwrite("confidence", &T::confidence, "A float or None.")
         .def_readwrite("energies", &T::energies, "[(name, value)] (a copy: assign to change).")
@@ -486,7 +424,7 @@ void bindTracker(py::module_& m) {
           [](const std::string& path, const py::object& layout) {
             std::optional<hotrack::TrackedTableLayout> l;
             if (layout.is_none())
-              l = defaultLayout();
+              l = hotrack::TrackedTableLayout::forTracker();
             else
               l = layout.cast<hotrack::TrackedTableLayout>();
             auto w = std::make_unique<PyTableWriter>();
@@ -508,7 +446,7 @@ void bindTracker(py::module_& m) {
       .def(
           "write_result",
           [](PyTableWriter& w, const hotrack::TrackResult& r, const py::object& frame) {
-            const hotrack::TrackedRow row = rowFromResult(
+            const hotrack::TrackedRow row = hotrack::TrackedRow::fromResult(
                 r, frame.is_none() ? (r.frame_index >= 0 ? r.frame_index : w.writer->rowsWritten())
                                    : frame.cast<std::int64_t>());
             py::gil_scoped_release nogil;
@@ -530,19 +468,19 @@ void bindTracker(py::module_& m) {
       .def_property_readonly("rows_written",
                              [](PyTableWriter& w) { return w.writer->rowsWritten(); })
       .def("__enter__", [](py::object self) { return self; })
-      .def("__exit__", [](PyTableWriter& w, const py::object& type, const py::object&,
-                          const py::object&) {
-        hotrack::Status status;
-        {
-          py::gil_scoped_release nogil;
-          std::lock_guard<std::mutex> lock(w.mutex);
-          if (w.closed) return false;
-          w.closed = true;
-          status = w.writer->close();
-        }
-        if (type.is_none()) check(status);  // else the exception in flight says more
-        return false;
-      });
+      .def("__exit__",
+           [](PyTableWriter& w, const py::object& type, const py::object&, const py::object&) {
+             hotrack::Status status;
+             {
+               py::gil_scoped_release nogil;
+               std::lock_guard<std::mutex> lock(w.mutex);
+               if (w.closed) return false;
+               w.closed = true;
+               status = w.writer->close();
+             }
+             if (type.is_none()) check(status);  // else the exception in flight says more
+             return false;
+           });
 }
 
 }  // namespace hotrack_py

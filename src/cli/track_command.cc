@@ -76,34 +76,6 @@ int fail(const std::string& message) {
   return 1;
 }
 
-const char* const kEnergyNames[] = {"align",    "label",   "val",       "alignment",
-                                    "semantic", "joint_limits", "temporal", "contact",
-                                    "occlusion", "silhouette", "hand_silhouette", "coverage"};
-const char* const kStageNames[] = {"segment",  "classify", "mixture", "visibility",
-                                   "optimise", "initialise", "total"};
-
-double energyValue(const hotrack::ProposalEnergies& e, int i) {
-  const double values[] = {e.align,      e.label,        e.val,      e.alignment,
-                           e.semantic,   e.joint_limits, e.temporal, e.contact,
-                           e.occlusion,  e.silhouette,   e.hand_silhouette, e.coverage};
-  return values[i];
-}
-
-double stageValue(const hotrack::StageTimes& t, int i) {
-  const double values[] = {t.segment, t.classify, t.mixture, t.visibility,
-                           t.optimise, t.initialise, t.total};
-  return values[i];
-}
-
-hotrack::TrackedTableLayout tableLayout() {
-  hotrack::TrackedTableLayout layout;
-  for (int k = 0; k < 2; ++k)
-    for (const char* name : kEnergyNames)
-      layout.energies.push_back("p" + std::to_string(k) + "_" + name);
-  for (const char* name : kStageNames) layout.stages.push_back(name);
-  return layout;
-}
-
 double percentile(std::vector<double> values, double q) {
   if (values.empty()) return 0.0;
   std::sort(values.begin(), values.end());
@@ -293,7 +265,8 @@ int run(const TrackCliOptions& o) {
     fs::create_directories(overlay_dir + "/input", ec);
     if (ec) return fail("cannot create " + overlay_dir + ": " + ec.message());
   }
-  auto table = hotrack::TrackedTableWriter::open(o.out + "/tracked.csv", tableLayout());
+  auto table = hotrack::TrackedTableWriter::open(o.out + "/tracked.csv",
+                                                 hotrack::TrackedTableLayout::forTracker());
   if (!table) return fail(table.status());
 
   const std::int64_t total =
@@ -309,7 +282,7 @@ int run(const TrackCliOptions& o) {
   hotrack::RgbdFrame frame;
   hotrack::TrackResult result;
   std::vector<double> total_ms;
-  std::vector<std::vector<double>> stage_ms(std::size(kStageNames));
+  std::vector<std::vector<double>> stage_ms(hotrack::kStageNames.size());
   std::map<std::string, int> status_counts;
   int tracked_frames = 0;
   std::int64_t scale_frozen_frame = -1;
@@ -327,34 +300,14 @@ int run(const TrackCliOptions& o) {
     const char* status_name = hotrack::trackStatusName(result.status);
     if (scale_frozen_frame < 0 && result.hand_scale_frozen) scale_frozen_frame = i;
     ++status_counts[status_name];
-    const bool tracked = result.status == hotrack::TrackStatus::kTracked ||
-                         result.status == hotrack::TrackStatus::kInitialised ||
-                         result.status == hotrack::TrackStatus::kLost;
+    const bool tracked = hotrack::hasPose(result.status);
     if (tracked) ++tracked_frames;
     total_ms.push_back(result.ms.total);
-    for (std::size_t s = 0; s < std::size(kStageNames); ++s)
-      stage_ms[s].push_back(stageValue(result.ms, int(s)));
+    for (std::size_t s = 0; s < hotrack::kStageNames.size(); ++s)
+      stage_ms[s].push_back(hotrack::stageTime(result.ms, int(s)));
 
-    hotrack::TrackedRow row;
-    row.frame = frame.view().index >= 0 ? frame.view().index : i;
-    row.status = status_name;
-    if (tracked) {
-      row.proposal = result.chosen_proposal;
-      row.confidence = result.confidence;
-      for (int f = 0; f < hotrack::kHandNumFingers; ++f)
-        row.fingertips[std::size_t(f)] = result.fingertips[std::size_t(f)];
-      row.hand_params = result.hand_params;
-      if (result.has_object) {
-        row.cam_from_object = result.object;
-        row.corners = result.corners;
-      }
-      for (int k = 0; k < 2; ++k)
-        for (int e = 0; e < int(std::size(kEnergyNames)); ++e)
-          row.energies.emplace_back("p" + std::to_string(k) + "_" + kEnergyNames[e],
-                                    energyValue(result.proposals[std::size_t(k)], e));
-    }
-    for (int s = 0; s < int(std::size(kStageNames)); ++s)
-      row.stage_ms.emplace_back(kStageNames[s], stageValue(result.ms, s));
+    const hotrack::TrackedRow row =
+        hotrack::TrackedRow::fromResult(result, frame.view().index >= 0 ? frame.view().index : i);
     status = (*table)->write(row);
     if (!status.ok()) return fail(status);
 
@@ -431,8 +384,8 @@ int run(const TrackCliOptions& o) {
   summary["p95_ms"] = percentile(total_ms, 0.95);
   summary["max_ms"] = total_ms.empty() ? 0.0 : *std::max_element(total_ms.begin(), total_ms.end());
   nlohmann::json stages;
-  for (std::size_t s = 0; s < std::size(kStageNames); ++s)
-    stages[kStageNames[s]] = percentile(stage_ms[s], 0.5);
+  for (std::size_t s = 0; s < hotrack::kStageNames.size(); ++s)
+    stages[hotrack::kStageNames[s]] = percentile(stage_ms[s], 0.5);
   summary["stage_median_ms"] = stages;
   summary["status_counts"] = status_counts;
   summary["classifier"] = classifier_name;

@@ -272,5 +272,38 @@ const std::string& TrackedTableWriter::path() const { return impl_->path; }
 const TrackedTableLayout& TrackedTableWriter::layout() const { return impl_->layout; }
 std::int64_t TrackedTableWriter::rowsWritten() const { return impl_->rows; }
 
+TrackedTableLayout TrackedTableLayout::forTracker() {
+  TrackedTableLayout layout;
+  for (int k = 0; k < 2; ++k)
+    for (const char* name : kProposalEnergyNames)
+      layout.energies.push_back("p" + std::to_string(k) + "_" + name);
+  for (const char* name : kStageNames) layout.stages.push_back(name);
+  return layout;
+}
+
+TrackedRow TrackedRow::fromResult(const TrackResult& result, std::int64_t frame) {
+  TrackedRow row;
+  row.frame = frame;
+  row.status = trackStatusName(result.status);
+  if (hasPose(result.status)) {
+    row.proposal = result.chosen_proposal;
+    row.confidence = result.confidence;
+    for (int f = 0; f < kHandNumFingers; ++f)
+      row.fingertips[std::size_t(f)] = result.fingertips[std::size_t(f)];
+    row.hand_params = result.hand_params;
+    if (result.has_object) {
+      row.cam_from_object = result.object;
+      row.corners = result.corners;
+    }
+    for (int k = 0; k < 2; ++k)
+      for (int e = 0; e < int(kProposalEnergyNames.size()); ++e)
+        row.energies.emplace_back("p" + std::to_string(k) + "_" + kProposalEnergyNames[e],
+                                  proposalEnergy(result.proposals[std::size_t(k)], e));
+  }
+  for (int s = 0; s < int(kStageNames.size()); ++s)
+    row.stage_ms.emplace_back(kStageNames[s], stageTime(result.ms, s));
+  return row;
+}
+
 }  // namespace HOTRACK_ABI_NAMESPACE
 }  // namespace hotrack

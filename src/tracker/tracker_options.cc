@@ -114,5 +114,25 @@ const char* trackStatusName(TrackStatus status) {
   return "unknown";
 }
 
+bool hasPose(TrackStatus status) {
+  return status == TrackStatus::kTracked || status == TrackStatus::kInitialised ||
+         status == TrackStatus::kLost;
+}
+
+double proposalEnergy(const ProposalEnergies& e, int i) {
+  const double values[] = {e.align,           e.label,    e.val,     e.alignment, e.semantic,
+                           e.joint_limits,    e.temporal, e.contact, e.occlusion, e.silhouette,
+                           e.hand_silhouette, e.coverage};
+  static_assert(std::size(values) == kProposalEnergyNames.size());
+  return i >= 0 && i < int(std::size(values)) ? values[i] : std::nan("");
+}
+
+double stageTime(const StageTimes& t, int i) {
+  const double values[] = {t.segment,  t.classify,   t.mixture, t.visibility,
+                           t.optimise, t.initialise, t.total};
+  static_assert(std::size(values) == kStageNames.size());
+  return i >= 0 && i < int(std::size(values)) ? values[i] : std::nan("");
+}
+
 }  // namespace HOTRACK_ABI_NAMESPACE
 }  // namespace hotrack

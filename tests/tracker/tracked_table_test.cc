@@ -342,3 +342,62 @@ TEST(TrackedTable, BadLayoutsAndPaths) {
 }
 
 }  // namespace
+
+// The row and layout `hotrack track` and the Python bindings write come from one place.
+TEST(TrackedTable, RowFromResult) {
+  const TrackedTableLayout layout = TrackedTableLayout::forTracker();
+  ASSERT_TRUE(layout.validate().ok());
+  ASSERT_EQ(layout.energies.size(), 2 * kProposalEnergyNames.size());
+  EXPECT_EQ(layout.energies.front(), "p0_align");
+  EXPECT_EQ(layout.energies.back(), "p1_coverage");
+  ASSERT_EQ(layout.stages.size(), kStageNames.size());
+  EXPECT_EQ(layout.stages.back(), "total");
+
+  TrackResult result;
+  result.status = TrackStatus::kTracked;
+  result.chosen_proposal = 1;
+  result.confidence = 0.75;
+  result.fingertips[2] = Eigen::Vector3d(1, 2, 3);
+  result.hand_params[4] = 0.5;
+  result.proposals[1].coverage = 7;
+  result.proposals[0].align = 3;
+  result.ms.visibility = 2.5;
+  result.has_object = true;
+  result.object.translation = Eigen::Vector3d(0, 0, 400);
+  result.corners[0] = Eigen::Vector3d(10, 0, 400);
+  TrackedRow row = TrackedRow::fromResult(result, 12);
+  EXPECT_EQ(row.frame, 12);
+  EXPECT_EQ(row.status, "tracked");
+  EXPECT_EQ(row.proposal, 1);
+  EXPECT_EQ(row.confidence, 0.75);
+  ASSERT_TRUE(row.fingertips[2].has_value());
+  EXPECT_EQ(*row.fingertips[2], Eigen::Vector3d(1, 2, 3));
+  ASSERT_TRUE(row.hand_params.has_value());
+  EXPECT_EQ((*row.hand_params)[4], 0.5);
+  ASSERT_TRUE(row.cam_from_object.has_value());
+  EXPECT_EQ(row.cam_from_object->translation.z(), 400);
+  ASSERT_EQ(row.energies.size(), layout.energies.size());
+  for (std::size_t i = 0; i < row.energies.size(); ++i)
+    EXPECT_EQ(row.energies[i].first, layout.energies[i]);
+  EXPECT_EQ(row.energies.front().second, 3);
+  EXPECT_EQ(row.energies.back().second, 7);
+  ASSERT_EQ(row.stage_ms.size(), kStageNames.size());
+  EXPECT_EQ(row.stage_ms[3].first, "visibility");
+  EXPECT_EQ(row.stage_ms[3].second, 2.5);
+
+  // Without a pose: the status and the stage times only.
+  result.status = TrackStatus::kNoHand;
+  row = TrackedRow::fromResult(result, 13);
+  EXPECT_EQ(row.status, "no_hand");
+  EXPECT_EQ(row.proposal, -1);
+  EXPECT_FALSE(row.fingertips[2].has_value());
+  EXPECT_FALSE(row.cam_from_object.has_value());
+  EXPECT_TRUE(row.energies.empty());
+  EXPECT_EQ(row.stage_ms.size(), kStageNames.size());
+
+  EXPECT_TRUE(std::isnan(proposalEnergy(result.proposals[0], -1)));
+  EXPECT_TRUE(std::isnan(proposalEnergy(result.proposals[0], 12)));
+  EXPECT_TRUE(std::isnan(stageTime(result.ms, 7)));
+  EXPECT_FALSE(hasPose(TrackStatus::kNoHand));
+  EXPECT_TRUE(hasPose(TrackStatus::kLost));
+}
