@@ -52,6 +52,8 @@ constexpr std::size_t kScratchLanes = 64;
 #include <hwy/contrib/math/math-inl.h>
 #include <hwy/highway.h>
 
+#include "energy/simd_common-inl.h"
+
 HWY_BEFORE_NAMESPACE();
 namespace hotrack {
 namespace internal {
@@ -74,34 +76,6 @@ constexpr int kScreenCheck = 5;
 // Where the lanes after the last compacted data Gaussian are put (origin-relative, mm): far from
 // every model Gaussian, so that no lane divides by a zero distance. They are masked out.
 constexpr float kFarAway = 1e4f;
-
-// 1/sqrt(s) to about 1e-7 relative, as in pair_kernels.cc: the hardware estimate and one Newton
-// step; SCALAR's estimate is a bit trick of 1e-3 accuracy, so there the exact form is used.
-template <class D, class V>
-HWY_INLINE V ReciprocalSqrt(D d, V s) {
-#if HWY_TARGET == HWY_SCALAR
-  return hn::Div(hn::Set(d, 1.0f), hn::Sqrt(s));
-#else
-  const V r0 = hn::ApproximateReciprocalSqrt(s);
-  const V half_s = hn::Mul(s, hn::Set(d, 0.5f));
-  const V correction = hn::NegMulAdd(half_s, hn::Mul(r0, r0), hn::Set(d, 0.5f));
-  return hn::MulAdd(r0, correction, r0);
-#endif
-}
-
-// The first `rest` lanes from p, zeros after. Copied through an aligned buffer because Highway
-// 1.0's MaskedLoad on SSE4 reads a whole aligned vector.
-template <class D>
-HWY_INLINE hn::Vec<D> LoadPartial(D d, const float* p, std::size_t rest) {
-  HWY_ALIGN float buffer[HWY_MAX_BYTES / sizeof(float)] = {};
-  for (std::size_t k = 0; k < rest; ++k) buffer[k] = p[k];
-  return hn::Load(d, buffer);
-}
-
-template <class D>
-HWY_INLINE double Sum(D d, hn::Vec<D> v) {
-  return static_cast<double>(hn::GetLane(hn::SumOfLanes(d, v)));
-}
 
 // Pass 1: writes the origin-relative means of the data inside no model Gaussian to sx, sy, sz
 // (each with room for data.count + one vector) and returns their number.

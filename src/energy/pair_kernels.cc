@@ -24,6 +24,8 @@
 #include <hwy/contrib/math/math-inl.h>
 #include <hwy/highway.h>
 
+#include "energy/simd_common-inl.h"
+
 HWY_BEFORE_NAMESPACE();
 namespace hotrack {
 namespace internal {
@@ -38,23 +40,6 @@ constexpr std::uint8_t kHandWildcard = 9;  // kDataLabelHand (hotrack/data_mixtu
 // Overlaps below exp(−70) ≈ 4e-31 of the pair's peak are dropped (see OverlapStep): far below
 // float resolution of any sum that holds a nearer pair.
 constexpr float kMaxExpArgument = 70.0f;
-
-// 1/sqrt(s) to about 1e-7 relative: the hardware estimate (12 or 14 bits) and one Newton step.
-// SCALAR's estimate is a bit trick of 1e-3 accuracy, so there the exact form is used.
-template <class D, class V>
-HWY_INLINE V ReciprocalSqrt(D d, V s) {
-#if HWY_TARGET == HWY_SCALAR
-  return hn::Div(hn::Set(d, 1.0f), hn::Sqrt(s));
-#else
-  // r = r0 + r0 (1/2 − s r0²/2): the small correction is formed apart from r0, so its rounding
-  // hardly matters (with SSE4's 12-bit estimate this halved the tests' worst error compared
-  // with r0 (3/2 − s r0²/2)).
-  const V r0 = hn::ApproximateReciprocalSqrt(s);
-  const V half_s = hn::Mul(s, hn::Set(d, 0.5f));
-  const V correction = hn::NegMulAdd(half_s, hn::Mul(r0, r0), hn::Set(d, 0.5f));
-  return hn::MulAdd(r0, correction, r0);
-#endif
-}
 
 // One row against one vector of columns. With r = 1/sqrt(s):
 //   O_ij = (2π)^{3/2} (σi σj r)³ exp(−d² r²/2);
@@ -85,11 +70,6 @@ HWY_INLINE void OverlapStep(D d, V xj, V yj, V zj, V sj, V bj, V xi, V yi, V zi,
   }
 }
 
-template <class D, class V>
-HWY_INLINE double Sum(D d, V v) {
-  return static_cast<double>(hn::GetLane(hn::SumOfLanes(d, v)));
-}
-
 // Stores one row's sums, applying the row factor (2π)^{3/2} σi³.
 template <bool kGrad, class D, class V>
 HWY_INLINE void StoreOverlapRow(D d, float sigma2, V acc, V gx, V gy, V gz, double* value,
@@ -102,15 +82,6 @@ HWY_INLINE void StoreOverlapRow(D d, float sigma2, V acc, V gx, V gy, V gz, doub
     grad[1] = factor * Sum(d, gy);
     grad[2] = factor * Sum(d, gz);
   }
-}
-
-// The first `rest` lanes from p, zeros after: for a partial last vector. Copied through an
-// aligned buffer because Highway 1.0's MaskedLoad on SSE4 reads a whole aligned vector.
-template <class D, typename T>
-HWY_INLINE hn::Vec<D> LoadPartial(D d, const T* p, std::size_t rest) {
-  HWY_ALIGN T buffer[HWY_MAX_BYTES / sizeof(T)] = {};
-  for (std::size_t k = 0; k < rest; ++k) buffer[k] = p[k];
-  return hn::Load(d, buffer);
 }
 
 // The column factors of a partial vector: sj and bj = w_j σj³. Lanes past `rest` get 0.
