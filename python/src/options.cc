@@ -11,24 +11,6 @@ namespace hotrack_py {
 
 namespace {
 
-// Fields that only some versions of the headers have (added while the bindings were written),
-// bound when present: HOTRACK_PY_OPTIONAL_FIELD(name) defines bindOptional_<name>(cls, doc).
-#define HOTRACK_PY_OPTIONAL_FIELD(NAME)                                                     \
-  template <typename T, typename = void>                                                   \
-  struct Has_##NAME : std::false_type {};                                                  \
-  template <typename T>                                                                    \
-  struct Has_##NAME<T, std::void_t<decltype(std::declval<T&>().NAME)>> : std::true_type {}; \
-  template <typename T>                                                                    \
-  void bindOptional_##NAME(py::class_<T>& c, const char* doc) {                            \
-    if constexpr (Has_##NAME<T>::value) c.def_readwrite(#NAME, &T::NAME, doc);             \
-  }
-
-HOTRACK_PY_OPTIONAL_FIELD(working_width)
-HOTRACK_PY_OPTIONAL_FIELD(screen_iterations)
-HOTRACK_PY_OPTIONAL_FIELD(finalists)
-HOTRACK_PY_OPTIONAL_FIELD(held_object_bonus)
-HOTRACK_PY_OPTIONAL_FIELD(arm_bonus)
-HOTRACK_PY_OPTIONAL_FIELD(max_leaves)
 
 }  // namespace
 
@@ -188,13 +170,15 @@ void bindOptions(py::module_& m) {
         .RW(score_by_classifier,
             "Score candidates also by the classifier's hand probability; default False.")
         .def("validate", [](const T& t) { check(t.validate()); });
-    bindOptional_held_object_bonus(
-        c, "Added to a frame-alone candidate's score when object-coloured pixels lie within a "
-           "hand length of its extremity (the hand holds the object); 0 to 10.");
-    bindOptional_arm_bonus(
-        c, "Added to a frame-alone candidate's score when an arm leads to it (its walk starts at "
-           "the image's border or where the component goes on deeper, longer than "
-           "hand_length_mm); 0 to 10.");
+    c.def_readwrite(
+        "held_object_bonus", &T::held_object_bonus,
+        "Added to a frame-alone candidate's score when object-coloured pixels lie within a "
+        "hand length of its extremity (the hand holds the object); 0 to 10.");
+    c.def_readwrite(
+        "arm_bonus", &T::arm_bonus,
+        "Added to a frame-alone candidate's score when an arm leads to it (its walk starts at "
+        "the image's border or where the component goes on deeper, longer than "
+        "hand_length_mm); 0 to 10.");
     addCopy(c);
   }
   {
@@ -206,8 +190,9 @@ void bindOptions(py::module_& m) {
         .RW(spread_measure, "What cluster_threshold measures.")
         .RW(min_valid_fraction, "Share of a node's pixels that must be valid; (0, 1], 1.")
         .def("validate", [](const T& t) { check(t.validate()); });
-    bindOptional_max_leaves(c, "The most leaves a mixture keeps (a larger one is thinned to "
-                               "evenly spaced leaves); 16 to 10^6, default 3000.");
+    c.def_readwrite("max_leaves", &T::max_leaves,
+                    "The most leaves a mixture keeps (a larger one is thinned to "
+                    "evenly spaced leaves); 16 to 10^6, default 3000.");
     addCopy(c);
   }
   {
@@ -350,11 +335,13 @@ void bindOptions(py::module_& m) {
         .RW(refine_iterations, "Iterations of the best hypothesis; 0 to 1000, default 60.")
         .RW(min_hand_gaussians, "Fewest hand data Gaussians showing a hand; 1 to 10000, 12.")
         .def("validate", [](const T& t) { check(t.validate()); });
-    bindOptional_screen_iterations(
-        c, "Iterations each hypothesis gets first, before they are ranked by E_val; 0 to 1000, "
-           "default 0 (no screening).");
-    bindOptional_finalists(c, "With screening, the best this many get `iterations` more; 1 to "
-                              "64, default 4.");
+    c.def_readwrite(
+        "screen_iterations", &T::screen_iterations,
+        "Iterations each hypothesis gets first, before they are ranked by E_val; 0 to 1000, "
+        "default 0 (no screening).");
+    c.def_readwrite("finalists", &T::finalists,
+                    "With screening, the best this many get `iterations` more; 1 to "
+                    "64, default 4.");
     addCopy(c);
   }
   {
@@ -403,8 +390,8 @@ void bindOptions(py::module_& m) {
             "validate", [](const T& t) { check(t.validate()); },
             "Raises InvalidArgumentError naming the first bad option "
             "('tracker.label_preference = 0: must be in [0.5, 2]').");
-    bindOptional_working_width(
-        c,
+    c.def_readwrite(
+        "working_width", &T::working_width,
         "The widest image the input stage works on, px: a wider frame is reduced first by the "
         "smallest whole factor that brings it to this width or less (640×480 → 320×240); "
         "results stay in the full camera's mm. 0 works at the full resolution. 0 or [64, "

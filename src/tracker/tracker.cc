@@ -149,6 +149,8 @@ struct Tracker::Impl {
   CameraIntrinsics camera;
   int reduction = 1;
   RgbdFrame reduced;
+  // Whether `reduced` holds a frame: reduction > 1 and a frame was reduced since build()
+  // (before the first frame lastReducedFrame() is empty, not the zeroed buffer).
   bool last_reduced = false;
 
   InputPipeline input;
@@ -889,9 +891,7 @@ const ObjectModel& Tracker::objectModel() const { return impl_->object_model; }
 const InputPipeline& Tracker::lastInput() const { return impl_->input; }
 const CameraIntrinsics& Tracker::workingCamera() const { return impl_->camera; }
 RgbdFrameView Tracker::lastReducedFrame() const {
-  if (!impl_->last_reduced) return RgbdFrameView();
-  RgbdFrameView v = impl_->reduced.view();
-  return v;
+  return impl_->last_reduced ? impl_->reduced.view() : RgbdFrameView();
 }
 const VisibilityMap& Tracker::lastVisibility() const { return impl_->visibility; }
 const PartHistograms& Tracker::lastPartHistograms() const { return impl_->histograms; }
