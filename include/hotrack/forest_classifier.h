@@ -25,7 +25,6 @@
 #include "hotrack/part_classifier.h"
 #include "hotrack/segmentation.h"
 #include "hotrack/status.h"
-#include "hotrack/synth.h"
 
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {
@@ -51,10 +50,6 @@ struct HOTRACK_EXPORT ForestClassifierOptions {
 /// <prefix>/share/hotrack/forest when it exists, else the source tree's models/forest.
 HOTRACK_EXPORT std::string defaultForestDirectory();
 
-/// The viewpoint class (as classifyHandViewpoint) of a hand with rotation cam_from_hand whose
-/// palm is at `palm_centre_mm` in the camera frame.
-HOTRACK_EXPORT HandViewpoint viewpointOf(const Eigen::Matrix3d& cam_from_hand,
-                                         const Eigen::Vector3d& palm_centre_mm, HandSide side);
 
 /// What the forests see of a labelled frame (for training and evaluation): the tracker's depth
 /// cut with the object's pixels removed, as SegmentedFrame::handDepthMm() gives it at run time.

@@ -373,5 +373,22 @@ class HOTRACK_EXPORT HandModel {
   std::shared_ptr<const Impl> impl_;
 };
 
+// ---- Viewpoints (§3, "Viewpoint Selection") ----
+
+/// The four viewpoint classes of the forests: the side of the hand that faces the camera.
+enum class HandViewpoint { kFront = 0, kBack = 1, kThumbSide = 2, kLittleSide = 3 };
+inline constexpr int kNumHandViewpoints = 4;
+
+/// "front" (the palm faces the camera), "back", "thumb", "little".
+HOTRACK_EXPORT const char* handViewpointName(HandViewpoint viewpoint);
+/// The class of a hand pose: which of the palm normal (+z, front), its opposite (back), the
+/// thumb side and the little-finger side points most toward the camera (from the palm's centre,
+/// half the palm bone along the hand's y, ignoring the component along the fingers).
+HOTRACK_EXPORT HandViewpoint classifyHandViewpoint(const HandModel& model, const HandPose& pose);
+/// The same from the hand's rotation cam_from_hand and its palm centre in the camera frame,
+/// mm, for a hand of `side`.
+HOTRACK_EXPORT HandViewpoint viewpointOf(const Eigen::Matrix3d& cam_from_hand,
+                                         const Eigen::Vector3d& palm_centre_mm, HandSide side);
+
 }  // namespace HOTRACK_ABI_NAMESPACE
 }  // namespace hotrack

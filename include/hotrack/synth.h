@@ -215,17 +215,7 @@ HOTRACK_EXPORT Status writeBenchmark(const std::string& dir, const BenchmarkOpti
 
 // ---- Training images (§3) ----
 
-/// The four viewpoint classes of the forests (§3, "Viewpoint Selection"): the side of the hand
-/// that faces the camera.
-enum class HandViewpoint { kFront = 0, kBack = 1, kThumbSide = 2, kLittleSide = 3 };
-inline constexpr int kNumHandViewpoints = 4;
-
-/// "front" (the palm faces the camera), "back", "thumb", "little".
-HOTRACK_EXPORT const char* handViewpointName(HandViewpoint viewpoint);
-/// The class of a hand pose: which of the palm normal (+z, front), its opposite (back), the
-/// thumb side and the little-finger side points most toward the camera (from the palm's centre,
-/// ignoring the component along the fingers).
-HOTRACK_EXPORT HandViewpoint classifyHandViewpoint(const HandModel& model, const HandPose& pose);
+// HandViewpoint and classifyHandViewpoint are in hotrack/hand_model.h.
 
 struct HOTRACK_EXPORT TrainingSetOptions {
   /// Number of images; 1 to 10000000, default 1000.

@@ -100,16 +100,6 @@ std::string defaultForestDirectory() {
   return HOTRACK_SOURCE_FOREST_DIR;
 }
 
-HandViewpoint viewpointOf(const Eigen::Matrix3d& cam_from_hand,
-                          const Eigen::Vector3d& palm_centre_mm, HandSide side) {
-  // As classifyHandViewpoint: which side of the hand faces the camera, seen from the palm.
-  const Eigen::Vector3d to_camera = cam_from_hand.transpose() * (-palm_centre_mm);
-  const double thumb_sign = side == HandSide::kRight ? 1.0 : -1.0;
-  const double z = to_camera.z(), x = thumb_sign * to_camera.x();
-  if (std::abs(z) >= std::abs(x)) return z >= 0 ? HandViewpoint::kFront : HandViewpoint::kBack;
-  return x >= 0 ? HandViewpoint::kThumbSide : HandViewpoint::kLittleSide;
-}
-
 struct ForestClassifier::Impl {
   ForestClassifierOptions options;
   internal::ForestEngine hand_arm;

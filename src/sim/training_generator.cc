@@ -115,27 +115,6 @@ Status addTable(const HandModel& model, const RenderScene& scene, HandKinematics
 
 }  // namespace
 
-// ---- Viewpoints ----
-
-const char* handViewpointName(HandViewpoint viewpoint) {
-  switch (viewpoint) {
-    case HandViewpoint::kFront: return "front";
-    case HandViewpoint::kBack: return "back";
-    case HandViewpoint::kThumbSide: return "thumb";
-    case HandViewpoint::kLittleSide: return "little";
-  }
-  return "unknown";
-}
-
-HandViewpoint classifyHandViewpoint(const HandModel& model, const HandPose& pose) {
-  const Eigen::Vector3d centre = pose.rotation * palmCentreLocal(model) + pose.translation;
-  const Eigen::Vector3d to_camera = pose.rotation.transpose() * (-centre);
-  const double thumb_sign = model.side() == HandSide::kRight ? 1.0 : -1.0;
-  const double z = to_camera.z(), x = thumb_sign * to_camera.x();
-  if (std::abs(z) >= std::abs(x)) return z >= 0 ? HandViewpoint::kFront : HandViewpoint::kBack;
-  return x >= 0 ? HandViewpoint::kThumbSide : HandViewpoint::kLittleSide;
-}
-
 // ---- Options ----
 
 Status TrainingSetOptions::validate() const {
