@@ -60,7 +60,6 @@
 #include <vector>
 
 #include "forest/forest.h"
-#include "hotrack/export.h"
 #include "hotrack/status.h"
 
 namespace hotrack::internal {
@@ -98,10 +97,10 @@ Expected<Forest> parseForest(const std::uint8_t* data, std::size_t size, const s
 /// Fails (writing nothing) if the forest is invalid or over a cap, or the directory is missing.
 // Exported (not in an installed header) for `hotrack train-forest`, which links the shared
 // library like any user's program.
-HOTRACK_EXPORT hotrack::Status saveForest(const Forest& forest, const std::string& path);
+hotrack::Status saveForest(const Forest& forest, const std::string& path);
 
 /// Reads and parses the forest file at `path` (parseForest's checks). A missing file is
 /// kNotFound; a directory or an unreadable file is kIoError.
-HOTRACK_EXPORT hotrack::Expected<Forest> loadForest(const std::string& path);
+hotrack::Expected<Forest> loadForest(const std::string& path);
 
 }  // namespace hotrack::internal

@@ -29,7 +29,6 @@
 
 #include "forest/forest.h"
 #include "forest/forest_frame.h"
-#include "hotrack/export.h"
 #include "hotrack/segmentation.h"
 #include "hotrack/status.h"
 #include "hotrack/synth.h"
@@ -65,7 +64,7 @@ struct SampleImage {
 };
 
 /// The samples of a training set.
-struct HOTRACK_EXPORT TrainingSamples {
+struct TrainingSamples {
   float fx = 0, fy = 0;                   ///< px, the camera's focal lengths
   float depth_scale_mm = 1.0f;            ///< mm per raw depth unit
   int image_width = 0, image_height = 0;  ///< the full images' size, px
@@ -86,7 +85,7 @@ struct HOTRACK_EXPORT TrainingSamples {
 };
 
 /// Which pixels are sampled. validate() names the field out of range.
-struct HOTRACK_EXPORT SampleOptions {
+struct SampleOptions {
   /// Pixels sampled per image and layer; 1 to 1000000, default 2000 (the paper's). An image
   /// with fewer eligible pixels gives all of them (a large value takes every pixel: evaluation).
   int pixels_per_image = 2000;
@@ -110,27 +109,27 @@ using TrainingProgress = std::function<void(double fraction)>;
 
 /// Samples of one image: `depth` raw values (width × height, `depth_scale_mm` mm per unit),
 /// `labels` PartLabel values. `index` is the image's number (seeds its draws).
-HOTRACK_EXPORT SampleImage sampleImage(const std::uint16_t* depth, const std::uint8_t* labels,
+SampleImage sampleImage(const std::uint16_t* depth, const std::uint8_t* labels,
                                        int width, int height, double depth_scale_mm, int viewpoint,
                                        std::int64_t index, const SampleOptions& options);
 
 /// Samples of a training set written by `hotrack synth training` (a sequence with labels/ and
 /// groundtruth.csv's `viewpoint` column): images 0 … min(frames, max_images)−1 (max_images
 /// <= 0: all).
-HOTRACK_EXPORT Expected<TrainingSamples> loadTrainingSamples(const std::string& dir,
+Expected<TrainingSamples> loadTrainingSamples(const std::string& dir,
                                                              const SampleOptions& options,
                                                              std::int64_t max_images = 0,
                                                              const TrainingProgress& progress = {});
 
 /// Samples of images first … first+count−1 made by a TrainingImageGenerator (one per thread).
-HOTRACK_EXPORT Expected<TrainingSamples> generateTrainingSamples(
+Expected<TrainingSamples> generateTrainingSamples(
     const TrainingSetOptions& set_options, std::int64_t first, std::int64_t count,
     const SampleOptions& options, const TrainingProgress& progress = {});
 
 // ---- Training ----
 
 /// How a forest is trained. validate() names the field out of range.
-struct HOTRACK_EXPORT ForestTrainingOptions {
+struct ForestTrainingOptions {
   /// Trees, each trained on its own disjoint random share of the images; 1 to 64, default 3.
   int trees = 3;
   /// Candidate offset pairs per node; 1 to 10000, default 100 (the paper's).
@@ -191,7 +190,7 @@ struct HOTRACK_EXPORT ForestTrainingOptions {
 /// hand–arm forest takes all images whatever the viewpoint asked). Errors: invalid options,
 /// fewer images with samples than trees. `progress` gets the fraction done; `images_used`
 /// (optional) the indices of the images the trees learnt from, ascending.
-HOTRACK_EXPORT Expected<Forest> trainForest(const TrainingSamples& samples, ForestLayer layer,
+Expected<Forest> trainForest(const TrainingSamples& samples, ForestLayer layer,
                                             int viewpoint, const ForestTrainingOptions& options,
                                             const TrainingProgress& progress = {},
                                             std::vector<std::uint32_t>* images_used = nullptr);
@@ -205,7 +204,7 @@ struct ForestStats {
   std::int64_t leaves = 0;
   int depth = 0;  ///< the deepest tree's depth
 };
-HOTRACK_EXPORT ForestStats forestStats(const Forest& forest);
+ForestStats forestStats(const Forest& forest);
 
 /// Per-pixel accuracy of a forest on samples (the arg-max of its distribution against the
 /// sampled class).
@@ -219,7 +218,7 @@ struct SampleAccuracy {
 /// Classifies the `forest.layer` samples of the images of `forest.viewpoint` (any: all images),
 /// or of `images` only (indices) when given, and compares them with their classes. Same
 /// traversal as classifyPixel on the full image.
-HOTRACK_EXPORT SampleAccuracy evaluateOnSamples(const Forest& forest,
+SampleAccuracy evaluateOnSamples(const Forest& forest,
                                                 const TrainingSamples& samples, int threads = 2,
                                                 const std::vector<std::uint32_t>* images = nullptr);
 
