@@ -8,9 +8,13 @@
 //   E_t  TemporalTerm    Eq. (9)  constant velocity from the last two poses
 //   E_c  ContactTerm     Eq. (10) touch constraints between fingertips and the object
 //   E_o  OcclusionTerm   Eq. (11) occluded hand parts keep their joint angles
-//   E_align = E_a + w_p E_p + w_t E_t + w_c E_c + w_o E_o   (Eq. 3)
-//   E_label = E_a + w_s E_s + w_p E_p                       (Eq. 4)
-//   E_val   = E_a + w_p E_p                                 (§6)
+//   E_f  SilhouetteTerm      object Gaussians projecting outside the silhouette (not in §6)
+//   E_fh HandSilhouetteTerm  hand Gaussians projecting outside it (not in §6; w_fh 0 default)
+//   E_d  DataCoverageTerm    hand data that no hand model Gaussian explains (not in §6)
+//   E_align = E_a + w_p E_p + w_t E_t + w_c E_c + w_o E_o  + w_d E_d + w_f E_f + w_fh E_fh  (Eq. 3)
+//   E_label = E_a + w_s E_s + w_p E_p                      + w_d E_d + w_f E_f + w_fh E_fh  (Eq. 4)
+//   E_val   = E_a + w_p E_p                                                      (§6)
+// (CombinedEnergy::create; a term whose weight is 0 is left out.)
 //
 // Parameters and gradients. The 32 parameters are the hand's 26 DOFs (hand_model.h: translation
 // mm, rotation increment rad, 20 joint angles rad) then the object's 6 (translation mm, rotation

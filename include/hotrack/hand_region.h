@@ -42,10 +42,8 @@ namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {
 
 struct HOTRACK_EXPORT HandRegionOptions {
-  /// Find the hand and drop the rest of the foreground; default true. On real frames with a
-  /// torso behind the hand it is what makes them trackable (SR305: 20 px against 80 px); on
-  /// the six generated sequences it changes the combined error from 9.2 to 9.1 mm (oracle
-  /// labels) and 10.8 to 11.0 mm (forests), docs/accuracy.md "Finding the hand".
+  /// Find the hand and drop the rest of the foreground; default true: on real frames with a
+  /// torso behind the hand it is what makes them trackable (docs/defaults.md).
   /// false (`hotrack track --no-hand-region`): every pixel the depth cut kept goes on.
   bool enabled = true;
   /// Neighbouring pixels whose depths differ by more are not connected; mm, 1 to 500, default
@@ -83,19 +81,15 @@ struct HOTRACK_EXPORT HandRegionOptions {
   double min_object_area_mm2 = 400.0;
   /// The tracker scores frame-alone candidates also by its part classifier's hand probability
   /// when the classifier offers one (the forests' layer one: HandLikelihood; oracle labels
-  /// offer none). Default false: with the shipped layer one it changes nothing on the six
-  /// sequences (10.98 mm) or SR305 (20.0 px) and keeps more clutter in the distractor scenes
-  /// (docs/accuracy.md); it is for a layer one trained to reject such clutter.
+  /// offer none). Default false: the shipped layer one does not reject clutter well enough for
+  /// it to help (docs/defaults.md); it is for a layer one trained to.
   bool score_by_classifier = false;
   /// Added to a frame-alone candidate's score when object-coloured pixels of at least
   /// min_object_area_mm2 lie within a hand length of its extremity (the hand holds or touches
   /// the object: the tracker follows a hand manipulating one); the tracker then also keeps the
   /// candidate whatever layer one says of it. 0 to 10, default 1 (a score point is what a
-  /// candidate e times too large or too small loses by its area). On the development
-  /// sequences with distractors, a box on the table had taken the place of the hand holding the
-  /// object: with 1 the combined error falls from 56.6 to 43.6 mm (640×480, seed 31) and from
-  /// 56.4 to 38.2 mm (WebXR mesh), 14.9 mm unchanged without distractors; 2 gives the same;
-  /// SR305 unchanged (docs/accuracy.md, 2026-12-25).
+  /// candidate e times too large or too small loses by its area). Without it a box on a table
+  /// can take the hand's place (docs/defaults.md).
   double held_object_bonus = 1.0;
   /// Added to a frame-alone candidate's score when an arm leads to it: its walk starts at the
   /// image's border or where the component goes on deeper, and runs longer than

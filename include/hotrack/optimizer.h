@@ -97,8 +97,7 @@ struct HOTRACK_EXPORT OptimizerOptions {
   /// Gradient descent: the hand's and the object's parts of each step are each h mm long
   /// (true), rather than h mm for the whole 32-vector (false, the paper's plain descent). The
   /// two are nearly independent (only E_c couples them) but their gradients can differ by
-  /// orders of magnitude. Default false: on the generated sequences' first 60 frames it
-  /// measured 23.4 mm combined against 20.2 mm without (scripts/accuracy.sh, FRAMES=60).
+  /// orders of magnitude. Default false: it measured worse (docs/defaults.md).
   bool block_steps = false;
   /// L-BFGS: curvature pairs kept; 1 to 64, default 5.
   int lbfgs_memory = 5;

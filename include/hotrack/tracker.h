@@ -71,12 +71,7 @@ struct HOTRACK_EXPORT InitOptions {
 
 /// The energy options the tracker starts from: EnergyOptions with E_a normalised by ∫M_d²
 /// and β = 0.7 for the hand's model–model part, 0.3 for the object's. All are departures from
-/// Eq. 5 as written, chosen by measurement on the generated sequences (docs/accuracy.md): on
-/// their first 60 frames, automatically initialised, the combined error falls from 53 mm
-/// (Eq. 5 as written) to 20 mm with the normalisation and β = 0.3 for both; over all frames,
-/// with the data-coverage term (trackerWeightDefaults), the hand's β = 0.7 instead of 0.3
-/// takes it from 10.5 and 10.6 mm to 9.2 and 9.4 on two noise seeds (oracle labels). The
-/// object keeps 0.3: with one β of 0.5 for both, the object's error grows from 8 to 15 mm.
+/// Eq. 5 as written, chosen by measurement (docs/defaults.md has the numbers).
 inline EnergyOptions trackerEnergyDefaults() {
   EnergyOptions o;
   o.self_overlap_weight = 0.7;
@@ -86,17 +81,10 @@ inline EnergyOptions trackerEnergyDefaults() {
 }
 
 /// The energy weights the tracker starts from: EnergyWeights with w_s = 10⁻⁷ instead of the
-/// paper's 3·10⁻⁷. The paper's weights are relative to an E_a in mm³; the tracker divides E_a
-/// by ∫M_d² (trackerEnergyDefaults), which leaves E_s three times too strong against it. Chosen
-/// by measurement (docs/accuracy.md): on the generated sequences, automatically initialised,
-/// on two noise seeds, the combined error falls from 14.3 and 14.4 mm to 12.1 and 12.0 (oracle
-/// labels) and from 16.2 and 16.0 to 13.2 and 13.1 (the forests); 10⁻⁶ loses the hand.
-///
-/// And w_d = 0.015 mm⁻² for the data-coverage term E_d (DataCoverageTerm, not in the paper;
-/// τ = 2 mm, c = 15 mm): with β = 0.3 the combined error falls from 12.2 and 11.9 mm to 10.5
-/// and 10.6 (oracle labels) and from 13.2 and 13.1 to 10.8 and 11.6 (the forests); with the
-/// hand's β = 0.7 (trackerEnergyDefaults) to 9.2 and 9.4, and 10.8 and 10.4 (docs/accuracy.md,
-/// 2026-12-24).
+/// paper's 3·10⁻⁷ (the paper's weights are relative to an E_a in mm³; the tracker divides E_a
+/// by ∫M_d², trackerEnergyDefaults, which leaves E_s three times too strong against it), and
+/// w_d = 0.015 mm⁻² for the data-coverage term E_d (DataCoverageTerm, not in the paper).
+/// Chosen by measurement (docs/defaults.md).
 inline EnergyWeights trackerWeightDefaults() {
   EnergyWeights w;
   w.semantic = 1e-7;
@@ -105,12 +93,9 @@ inline EnergyWeights trackerWeightDefaults() {
 }
 
 /// The optimiser options the tracker starts from: L-BFGS (not the paper's gradient descent)
-/// with the same budget of 10 evaluations per proposal. Chosen by measurement on the generated
-/// sequences (docs/accuracy.md), automatically initialised, on two noise seeds, at the
-/// paper's w_s: with the forests' labels the combined error falls from 18.9 to 16.2 and from
-/// 19.0 to 16.0 mm, and it comes within 2 mm of the error with the true labels (14.3 and 14.4
-/// mm), which gradient descent does not (3.3 and 4.5 mm behind). Set kind = kGradientDescent
-/// for the paper's (and weights.semantic = 3e-7, the best w_s for it).
+/// with the same budget of 10 evaluations per proposal, chosen by measurement
+/// (docs/defaults.md). Set kind = kGradientDescent for the paper's (and weights.semantic =
+/// 3e-7, the best w_s for it).
 inline OptimizerOptions trackerOptimizerDefaults() {
   OptimizerOptions o;
   o.kind = OptimizerKind::kLbfgs;
@@ -126,12 +111,9 @@ struct HOTRACK_EXPORT TrackerOptions {
   /// The widest image the input stage works on, px: a wider frame is reduced first by the
   /// smallest whole factor that brings it to this width or less (640×480 → 320×240, 1280×720 →
   /// 320×180), each reduced pixel one of the frame's (workingCamera()). Results stay in the
-  /// full camera's mm. The paper works at 320×240 and the forests are trained there. On the
-  /// development sequences rendered at 640×480 with distractors a frame costs 6–16 ms median
-  /// instead of 21–87 ms, at about the same error (60 against 56 mm combined, lower on 4 of 6
-  /// sequences); on the SR305 real frames the initialisation from one frame is worse (36 against
-  /// 14 px), docs/accuracy.md 2026-12-25. 0 works at the full resolution. 0 or [64, 8192],
-  /// default 320.
+  /// full camera's mm. The paper works at 320×240 and the forests are trained there; at
+  /// 640×480 a frame then costs about what a 320×240 one does (docs/defaults.md). 0 works at
+  /// the full resolution. 0 or [64, 8192], default 320.
   int working_width = 320;
   /// The hand tracked, when no model is set with setHandModel: the default model of this side
   /// and scale (scale in [0.3, 3], default 1).
@@ -156,7 +138,7 @@ struct HOTRACK_EXPORT TrackerOptions {
   /// After the selection, try the object turned a quarter turn about each of its axes (both
   /// ways) and keep the turn when E_val falls by more than object_turn_margin of itself: a box
   /// tracked onto its wrong face is a local minimum that 10 gradient steps do not leave. Not
-  /// in the paper; default true (docs/accuracy.md: combined 17.6 → 14.1 mm with oracle labels).
+  /// in the paper; default true (docs/defaults.md).
   bool object_turns = true;
   /// The relative E_val gain a turn needs; [0, 1], default 0.05.
   double object_turn_margin = 0.05;
