@@ -157,13 +157,10 @@ Status searchObjectPose(InitWorkspace& ws, RigidPose* pose) {
     const double depth = halfExtentAlong(ws.object_model->shape(), candidate.object.rotation, view);
     candidate.object.translation = s.centroid + depth * view;
     HOTRACK_RETURN_IF_ERROR(computeVisibility(ws, candidate));
-    EnergyInputs in;
-    in.hand_model = ws.hand_model;
-    in.object_model = ws.object_model;
-    in.object_data = ws.object_data;
-    in.hand_visibility = ws.visibility->visibility().data();
-    in.object_visibility = ws.visibility->visibility().data() + kHandNumGaussians;
-    in.previous = in.before_previous = candidate;
+    // The object alone: the hand is out of view, and its data are left out.
+    EnergyInputs in = workspaceInputs(ws, candidate, candidate);
+    in.hand_data = nullptr;
+    in.data_self_overlap = 0;
     double val = 0;
     HOTRACK_RETURN_IF_ERROR(ws.val_energy->evaluate(in, candidate, &val, nullptr));
     if (val < best) {
@@ -172,6 +169,21 @@ Status searchObjectPose(InitWorkspace& ws, RigidPose* pose) {
     }
   }
   return Status();
+}
+
+EnergyInputs workspaceInputs(const InitWorkspace& ws, const ScenePose& previous,
+                             const ScenePose& before_previous) {
+  EnergyInputs in;
+  in.hand_model = ws.hand_model;
+  in.object_model = ws.object_model;
+  in.hand_data = ws.hand_data;
+  in.object_data = ws.object_data;
+  in.hand_visibility = ws.visibility->visibility().data();
+  in.object_visibility = ws.visibility->visibility().data() + kHandNumGaussians;
+  in.previous = previous;
+  in.before_previous = before_previous;
+  in.data_self_overlap = ws.data_self_overlap;
+  return in;
 }
 
 Status computeVisibility(InitWorkspace& ws, const ScenePose& pose) {
@@ -190,17 +202,7 @@ namespace {
 Status evaluateHypothesis(InitWorkspace& ws, ScenePose* pose, Optimizer* optimizer,
                           double* val) {
   HOTRACK_RETURN_IF_ERROR(computeVisibility(ws, *pose));
-  EnergyInputs in;
-  in.hand_model = ws.hand_model;
-  in.object_model = ws.object_model;
-  in.hand_data = ws.hand_data;
-  in.object_data = ws.object_data;
-  in.hand_visibility = ws.visibility->visibility().data();
-  in.object_visibility = ws.visibility->visibility().data() + kHandNumGaussians;
-  in.occlusion_weights = nullptr;
-  in.previous = *pose;
-  in.before_previous = *pose;
-  in.data_self_overlap = ws.data_self_overlap;
+  const EnergyInputs in = workspaceInputs(ws, *pose, *pose);
   if (optimizer != nullptr) {
     OptimizerReport report;
     HOTRACK_RETURN_IF_ERROR(optimizer->minimize(*ws.search_energy, in, pose, &report));

@@ -37,6 +37,13 @@ struct InitWorkspace {
   Eigen::Vector3d arm_centroid = Eigen::Vector3d::Zero();
 };
 
+/// The energies' inputs from the workspace: its models and data, the visibility of its last
+/// computeVisibility pass and the data's self-overlap, with the history `previous` and
+/// `before_previous`. What only the tracker has (occlusion weights, touches, the silhouette)
+/// the tracker adds; the one builder of EnergyInputs for the tracker and the initialiser.
+EnergyInputs workspaceInputs(const InitWorkspace& ws, const ScenePose& previous,
+                             const ScenePose& before_previous);
+
 /// A first object pose from the object data alone: centroid pushed back by the object's
 /// half-thickness along the viewing ray, longest axis along the data's principal axis.
 RigidPose initialObjectPose(const ObjectModel& object, const DataMixture& object_data);

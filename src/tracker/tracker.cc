@@ -12,10 +12,10 @@
 #include <utility>
 #include <vector>
 
+#include "tracker/frame_input.h"
 #include "tracker/initialise.h"
-#include "tracker/scale_estimate.h"
 #include "tracker/proposal_worker.h"
-#include "tracker/silhouette.h"
+#include "tracker/scale_estimate.h"
 #include "tracker/working_resolution.h"
 
 namespace hotrack {
@@ -25,12 +25,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Frame-alone hand candidates passed over after one that held no hand, before the frame counts
-// as without a hand: each retry costs another segmentation and classification.
-constexpr int kCandidateRetries = 2;
-// A frame-alone candidate is hand-like when the classifier's most likely class is a hand part
-// on at least this share of its kept pixels (a hand with its stretch of forearm: 0.6–0.9).
-constexpr double kMinHandShare = 0.5;
 // The hand-size measure (measureScale): frames whose wrist-to-fingers axis is within about 37°
 // of the view are skipped; data leaves count when within 2.5 σ + this of a model Gaussian.
 constexpr double kScaleMaxAxisView = 0.8;
@@ -38,67 +32,6 @@ constexpr double kScaleNearMm = 10.0;
 constexpr double kScaleMinVisibility = 0.5;
 // Arm pixels (every second each way) the initialiser needs to take the arm's direction.
 constexpr int kMinArmSamples = 60;
-
-// The share of the kept hand-depth pixels of `roi` whose most likely class is a hand part.
-// The label of a pixel's largest bin (the first of equal ones).
-int largestBin(const float* bins) {
-  int best = 0;
-  for (int k = 1; k < kNumPartLabels; ++k)
-    if (bins[k] > bins[best]) best = k;
-  return best;
-}
-
-// What the classifier calls hand among the kept hand-depth pixels of `roi`: their share, and
-// their area on the surface (mm², a pixel at depth z covering z²/(fx·fy)), so that candidates
-// compare alike at any resolution.
-struct HandAmount {
-  double share = -1;     // −1: no hand data
-  double area_mm2 = -1;
-};
-
-HandAmount handAmount(const float* hand_depth_mm, const PartHistogramView& h, const PixelRect& roi,
-                      const CameraIntrinsics& camera) {
-  long kept = 0, hand = 0;
-  double area = 0;
-  const double per_mm2 = 1.0 / (camera.fx * camera.fy);
-  for (int y = roi.y; y < roi.y + roi.height; ++y) {
-    for (int x = roi.x; x < roi.x + roi.width; ++x) {
-      const std::size_t i = std::size_t(y) * std::size_t(h.width) + std::size_t(x);
-      const float z = hand_depth_mm[i];
-      if (!(z > 0)) continue;
-      const int best = largestBin(h.data + i * kNumPartLabels);
-      ++kept;
-      if (best >= int(PartLabel::kPalm) && best <= int(PartLabel::kLittle)) {
-        ++hand;
-        area += double(z) * double(z) * per_mm2;
-      }
-    }
-  }
-  HandAmount a;
-  a.share = kept ? double(hand) / double(kept) : 0.0;
-  a.area_mm2 = area;
-  return a;
-}
-
-// The 3-D centroid of the kept pixels the classifier calls arm (arm the largest bin); the
-// number of them. Every second pixel each way: a centroid needs no more.
-int armCentroid(const float* hand_depth_mm, const PartHistogramView& h, const PixelRect& roi,
-                const CameraIntrinsics& camera, Eigen::Vector3d* centroid) {
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  int count = 0;
-  for (int y = roi.y; y < roi.y + roi.height; y += 2) {
-    for (int x = roi.x; x < roi.x + roi.width; x += 2) {
-      const std::size_t i = std::size_t(y) * std::size_t(h.width) + std::size_t(x);
-      const float z = hand_depth_mm[i];
-      if (!(z > 0)) continue;
-      if (largestBin(h.data + i * kNumPartLabels) != int(PartLabel::kArm)) continue;
-      sum += camera.backProject(x, y, z);
-      ++count;
-    }
-  }
-  if (count > 0) *centroid = sum / double(count);
-  return count;
-}
 
 double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -144,23 +77,15 @@ struct Tracker::Impl {
   ObjectModel object_model;
   std::shared_ptr<PartClassifier> classifier;
 
-  // The camera the input stage works at (options.camera reduced by working_width) and the
-  // reduced copy of the frame, sized in build() so that no frame allocates it.
+  // The camera the input stage works at (options.camera reduced by working_width).
   CameraIntrinsics camera;
-  int reduction = 1;
-  RgbdFrame reduced;
-  // Whether `reduced` holds a frame: reduction > 1 and a frame was reduced since build()
-  // (before the first frame lastReducedFrame() is empty, not the zeroed buffer).
-  bool last_reduced = false;
+  // Stages 1–4 and the silhouette: one frame in, one FrameInput out.
+  internal::FrameInputStage frame_input;
 
-  InputPipeline input;
-  PartHistograms histograms;
   VisibilityMap visibility;
   TouchSet touches;
   HandKinematics kinematics;
   std::vector<IsotropicGaussian> object_gaussians;
-  std::vector<float> silhouette;  // signed distance to the foreground's boundary, px
-  std::vector<float> silhouette_scratch;
 
   std::unique_ptr<Proposal> proposals[2];
   std::unique_ptr<CombinedEnergy> init_search, init_val;
@@ -185,32 +110,33 @@ struct Tracker::Impl {
   void fillEnergies(Proposal& p);
   void fillResult(const ScenePose& pose, TrackResult* result);
   Status measureScale(const ScenePose& best);
-  void warmUp();
-  PartClassifierInput classifierInput(const RgbdFrameView& frame) const;
+  HandRegionHint handRegionHint();
 };
 
-// What the part classifier reads of this frame: the segmented hand depth, its region of
-// interest, the object mask, and the last hand rotation while tracking.
-PartClassifierInput Tracker::Impl::classifierInput(const RgbdFrameView& frame) const {
-  PartClassifierInput in;
-  in.frame = frame;
-  in.hand_depth =
-      DepthMmView{input.segmented().handDepthMm(), camera.width, camera.height};
-  in.roi = input.segmented().roi();
-  in.object_mask = input.segmented().objectMask();
-  in.camera = camera;
-  if (initialised) in.previous_hand_rotation = previous.hand.rotation;
-  return in;
+// What the hand finder knows before the frame: the hand's size, and while tracking the last
+// pose's hand centre and object centre.
+HandRegionHint Tracker::Impl::handRegionHint() {
+  HandRegionHint hint;
+  hint.scale = hand_model.scale();
+  if (initialised && hand_model.evaluate(previous.hand, &kinematics, false).ok()) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (const IsotropicGaussian& g : kinematics.gaussians) sum += g.mean.cast<double>();
+    hint.centre_mm = sum / double(kinematics.gaussians.size());
+    hint.has_centre = hint.centre_mm.allFinite() && hint.centre_mm.z() > 0;
+  }
+  if (initialised && object_initialised && !object_model.empty()) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (const IsotropicGaussian& g : object_model.localGaussians()) sum += g.mean.cast<double>();
+    hint.object_centre_mm = previous.object * (sum / double(object_model.localGaussians().size()));
+    hint.has_object_centre = hint.object_centre_mm.allFinite() && hint.object_centre_mm.z() > 0;
+  }
+  return hint;
 }
 
 Status Tracker::Impl::build() {
-  reduction = internal::reductionFactor(options.camera, options.working_width);
+  const int reduction = internal::reductionFactor(options.camera, options.working_width);
   camera = internal::reducedCamera(options.camera, reduction);
-  if (reduction > 1) reduced.resize(camera.width, camera.height, true);
-  // The silhouette's buffers for the whole image, so that no frame allocates them.
-  const std::size_t pixels = std::size_t(camera.width) * std::size_t(camera.height);
-  silhouette.reserve(pixels);
-  silhouette_scratch.reserve(2 * pixels);
+  frame_input.configure(options, camera, reduction);
   for (int k = 0; k < 2; ++k) {
     proposals[k] = std::make_unique<Proposal>(options.energy);
     auto objective = CombinedEnergy::create(k == 0 ? EnergyKind::kAlign : EnergyKind::kLabel,
@@ -260,8 +186,8 @@ void Tracker::Impl::fillInitWorkspace(internal::InitWorkspace* ws, double self_o
   const bool has_object = !object_model.empty();
   ws->hand_model = &hand_model;
   ws->object_model = has_object ? &object_model : nullptr;
-  ws->hand_data = &input.handMixture();
-  ws->object_data = has_object ? &input.objectMixture() : nullptr;
+  ws->hand_data = &frame_input.input().handData();
+  ws->object_data = has_object ? &frame_input.input().objectData() : nullptr;
   ws->camera = camera;
   ws->visibility_options = options.visibility;
   ws->data_self_overlap = self_overlap;
@@ -374,39 +300,6 @@ void Tracker::Impl::fillResult(const ScenePose& pose, TrackResult* result) {
   if (result->has_object) result->corners = object_model.cornersInCamera(pose.object);
 }
 
-// The input stage once on a made-up frame of the camera's size (a hand-sized disc at 500 mm),
-// so that the first real frame does not pay for the buffers: at 640×480 the first frame's
-// segmentation, classification and mixtures cost 108 ms against 5.5 ms once warm (issue 20
-// §3). Only the input stage's buffers are touched; the tracker's history is not. Its outcome
-// does not matter (an error here is an error of the next frame too, and is reported there).
-void Tracker::Impl::warmUp() {
-  const int w = camera.width, h = camera.height;
-  RgbdFrame frame;
-  frame.resize(w, h, true);
-  std::uint16_t* depth = frame.depthData();
-  const double r = 0.2 * std::min(w, h);
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      const double dx = x - 0.5 * w, dy = y - 0.5 * h;
-      depth[std::size_t(y) * std::size_t(w) + std::size_t(x)] =
-          dx * dx + dy * dy <= r * r ? std::uint16_t(500) : std::uint16_t(0);
-    }
-  }
-  std::fill_n(frame.colorData(), std::size_t(w) * std::size_t(h) * 3, std::uint8_t(128));
-  const RgbdFrameView view = frame.view();
-  if (!input.segment(view, camera, options.input, HandRegionHint()).ok()) return;
-  const PartHistogramView* hist = nullptr;
-  PartHistogramView hist_view;
-  if (classifier) {
-    if (classifier->classify(classifierInput(view), &histograms).ok()) {
-      hist_view = histograms.view();
-      hist = &hist_view;
-    }
-  }
-  (void)input.buildMixtures(hist);  // sizes the mixtures; the made-up data are not kept
-  if (auto* forest = dynamic_cast<ForestClassifier*>(classifier.get())) forest->forgetLastFrame();
-}
-
 // One frame's measure of the hand's size: the hand data's extent along the hand's own axis
 // (wrist to fingers) against the posed model's (its visible Gaussians' centres ± σ), times the
 // model's scale. Curled fingers shorten both alike; what hides part of the hand shortens the
@@ -432,7 +325,7 @@ Status Tracker::Impl::measureScale(const ScenePose& best) {
   }
   // The data's extent: the third farthest leaf near the model at each end (a stray leaf or two
   // aside).
-  const DataMixture& data = input.handMixture();
+  const DataMixture& data = frame_input.input().handData();
   std::array<double, 3> high = {-1e300, -1e300, -1e300}, low = {-1e300, -1e300, -1e300};
   for (int i = 0; i < data.size(); ++i) {
     const Eigen::Vector3d p(data.x()[i], data.y()[i], data.z()[i]);
@@ -480,105 +373,19 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& full_frame, TrackResult* r
   result->object_turned = false;
   HOTRACK_RETURN_IF_ERROR(full_frame.validate(options.camera.width, options.camera.height)
                               .withContext("frame"));
-  // Reduced to the working resolution (part of the segment stage's time).
-  const Clock::time_point reduce_start = Clock::now();
-  RgbdFrameView frame = full_frame;
-  last_reduced = reduction > 1;
-  if (last_reduced) {
-    internal::reduceFrame(full_frame, reduction, &reduced);
-    frame = reduced.view();
-    if (full_frame.color.empty()) frame.color = ColorImageView();
-  }
-  result->ms.segment += msSince(reduce_start);
-
-  // 1–2: depth cut, colour segmentation of the object, the hand found (from its last centre
-  // while tracking).
-  Clock::time_point t = Clock::now();
-  HandRegionHint hint;
-  hint.scale = hand_model.scale();
-  if (initialised && hand_model.evaluate(previous.hand, &kinematics, false).ok()) {
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (const IsotropicGaussian& g : kinematics.gaussians) sum += g.mean.cast<double>();
-    hint.centre_mm = sum / double(kinematics.gaussians.size());
-    hint.has_centre = hint.centre_mm.allFinite() && hint.centre_mm.z() > 0;
-  }
-  if (initialised && object_initialised && !object_model.empty()) {
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (const IsotropicGaussian& g : object_model.localGaussians()) sum += g.mean.cast<double>();
-    hint.object_centre_mm = previous.object * (sum / double(object_model.localGaussians().size()));
-    hint.has_object_centre = hint.object_centre_mm.allFinite() && hint.object_centre_mm.z() > 0;
-  }
-  input.setHandLikelihood(options.input.hand_region.score_by_classifier
-                              ? dynamic_cast<HandLikelihood*>(classifier.get())
-                              : nullptr);
-  const PartHistogramView* hist = nullptr;
-  PartHistogramView hist_view;
-  // A candidate found from the frame alone that the classifier calls mostly not hand (under
-  // kMinHandShare of its pixels: a fruit in front of the hand, a box on the table) is passed
-  // over and the frame searched again, up to kCandidateRetries times; of the candidates tried,
-  // the one with the largest area called hand is kept. Not the first with a hand-like share:
-  // at 320×240 a real hand called hand on 49 % of its pixels was passed over for a 416-pixel
-  // blob at 69 % (SR305, frame 230536/90, 25.7 → 412 px).
-  Status built;
-  auto runAttempt = [&]() -> Status {
-    HOTRACK_RETURN_IF_ERROR(input.segment(frame, camera, options.input, hint));
-    result->ms.segment += msSince(t);
-
-    // 3: part classification of the hand pixels.
-    hist = nullptr;
-    if (classifier) {
-      t = Clock::now();
-      HOTRACK_RETURN_IF_ERROR(
-          classifier->classify(classifierInput(frame), &histograms).withContext("classifier"));
-      hist_view = histograms.view();
-      hist = &hist_view;
-      result->ms.classify += msSince(t);
-    }
-
-    // 4: the data mixtures.
-    t = Clock::now();
-    built = input.buildMixtures(hist);
-    result->ms.mixture += msSince(t);
-    return Status();
-  };
-  // The last attempt's amount of hand: share −1 without hand data, 1 without a classifier.
-  auto attemptAmount = [&]() {
-    HandAmount a;
-    if (!built.ok() || input.handMixture().size() < options.init.min_hand_gaussians) return a;
-    if (hist == nullptr) return HandAmount{1.0, 1.0};
-    return handAmount(input.segmented().handDepthMm(), *hist, input.segmented().roi(), camera);
-  };
-  HandAmount best_amount, last;
-  std::size_t best_exclusions = 0;
-  for (int attempt = 0;; ++attempt) {
-    HOTRACK_RETURN_IF_ERROR(runAttempt());
-    const HandRegion& region = input.handRegion();
-    last = attemptAmount();
-    const bool searching = region.found && !region.from_hint &&
-                           options.input.hand_region.enabled;
-    // A candidate holding the object is the hand whatever layer one says (held_object_bonus).
-    const bool holds_object = options.input.hand_region.held_object_bonus > 0 &&
-                              region.held_object_mm2 > 0;
-    if (!searching || (attempt == 0 && (last.share >= kMinHandShare || holds_object))) break;
-    if (last.area_mm2 > best_amount.area_mm2) {
-      best_amount = last;
-      best_exclusions = hint.excluded_centres_mm.size();
-    }
-    if (attempt >= kCandidateRetries) break;
-    hint.excluded_centres_mm.push_back(region.centre_mm);
-    t = Clock::now();
-  }
-  if (best_amount.area_mm2 > last.area_mm2) {  // back to the candidate with the most hand
-    hint.excluded_centres_mm.resize(best_exclusions);
-    t = Clock::now();
-    HOTRACK_RETURN_IF_ERROR(runAttempt());
-  }
-  const DataMixture& hand_data = input.handMixture();
-  const DataMixture& object_data = input.objectMixture();
+  // 1–4: the frame-input stage (the hand found from its last centre while tracking).
+  const bool has_object = !object_model.empty();
+  HOTRACK_RETURN_IF_ERROR(frame_input.run(
+      full_frame, handRegionHint(),
+      initialised ? std::optional<Eigen::Matrix3d>(previous.hand.rotation) : std::nullopt,
+      has_object, classifier.get(), &result->ms));
+  const internal::FrameInput& in = frame_input.input();
+  const DataMixture& hand_data = in.handData();
+  const DataMixture& object_data = in.objectData();
   result->hand_data_gaussians = hand_data.size();
   result->object_data_gaussians = object_data.size();
-  if (!built.ok() && built.code() != StatusCode::kNotFound) return built;
-  if (!built.ok() || hand_data.size() < options.init.min_hand_gaussians) {
+  if (!in.mixtures.ok() && in.mixtures.code() != StatusCode::kNotFound) return in.mixtures;
+  if (!in.has_hand) {
     // No hand: keep the last pose, re-initialise when it comes back (§8 "fast recovery").
     result->status = TrackStatus::kNoHand;
     initialised = false;
@@ -590,19 +397,12 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& full_frame, TrackResult* r
     result->ms.total = msSince(start);
     return Status();
   }
-  const bool has_object = !object_model.empty();
-  // The data's self-overlap is part of the visibility stage (StageTimes), though computed
-  // before the initialisation that needs it: at 640×480 in clutter it was 180 ms that no stage
-  // showed (issue 20).
-  t = Clock::now();
-  const double self_overlap = dataSelfOverlap(&hand_data, has_object ? &object_data : nullptr);
-  const double self_overlap_ms = msSince(t);
 
   // Automatic initialisation from the frame alone.
   TrackStatus status = TrackStatus::kTracked;
   internal::InitWorkspace ws;
-  fillInitWorkspace(&ws, self_overlap);
-  t = Clock::now();
+  fillInitWorkspace(&ws, in.data_self_overlap);
+  Clock::time_point t = Clock::now();
   if (has_object && !object_initialised && !object_data.empty()) {
     HOTRACK_RETURN_IF_ERROR(internal::searchObjectPose(ws, &previous.object));
     before_previous.object = previous.object;
@@ -610,10 +410,7 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& full_frame, TrackResult* r
     result->ms.initialise = msSince(t);
   }
   if (!initialised) {
-    if (hist != nullptr) {
-      ws.has_arm = armCentroid(input.segmented().handDepthMm(), *hist, input.segmented().roi(),
-                               camera, &ws.arm_centroid) >= kMinArmSamples;
-    }
+    ws.has_arm = internal::armCentroid(in, camera, &ws.arm_centroid) >= kMinArmSamples;
     ScenePose best;
     double best_val = 0;
     HOTRACK_RETURN_IF_ERROR(
@@ -629,28 +426,14 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& full_frame, TrackResult* r
   // 5: visibility f_i, f̂_i and the touch set at the last pose (§5, §7).
   t = Clock::now();
   HOTRACK_RETURN_IF_ERROR(visibilityAndTouchesAt(ws, previous));
-  inputs = EnergyInputs();
-  inputs.hand_model = &hand_model;
-  inputs.object_model = has_object ? &object_model : nullptr;
-  inputs.hand_data = &hand_data;
-  inputs.object_data = has_object ? &object_data : nullptr;
-  inputs.hand_visibility = visibility.visibility().data();
-  inputs.object_visibility = visibility.visibility().data() + kHandNumGaussians;
+  inputs = internal::workspaceInputs(ws, previous, before_previous);
   inputs.occlusion_weights = visibility.occlusionWeights().data();
-  inputs.previous = previous;
-  inputs.before_previous = before_previous;
   useTouches(result);
-  inputs.data_self_overlap = self_overlap;
-  if ((has_object && options.weights.silhouette > 0) || options.weights.hand_silhouette > 0) {
-    const float* hand_mm = input.segmented().handDepthMm();
-    const float* object_mm = input.segmented().objectDepthMm();
-    internal::foregroundSignedDistance(hand_mm, object_mm != nullptr ? object_mm : hand_mm,
-                                       camera.width, camera.height, input.segmented().roi(),
-                                       &silhouette_scratch, &silhouette);
-    inputs.silhouette_distance_px = silhouette.data();
+  if (in.silhouette_px != nullptr) {
+    inputs.silhouette_distance_px = in.silhouette_px;
     inputs.silhouette_camera = camera;
   }
-  result->ms.visibility = msSince(t) + self_overlap_ms;
+  result->ms.visibility += msSince(t);
 
   // 6: the proposals, concurrently, and the selection of Eq. (2).
   t = Clock::now();
@@ -764,7 +547,7 @@ Expected<std::unique_ptr<Tracker>> Tracker::create(const TrackerOptions& options
     if (!classifier) return classifier.status().withContext("tracker.forest");
     impl->classifier = std::move(*classifier);
   }
-  impl->warmUp();
+  impl->frame_input.warmUp(impl->classifier.get());
   return std::unique_ptr<Tracker>(new Tracker(std::move(impl)));
 }
 
@@ -888,13 +671,13 @@ Status Tracker::addEnergyTerm(const EnergyTermFactory& factory, double weight,
 const TrackerOptions& Tracker::options() const { return impl_->options; }
 const HandModel& Tracker::handModel() const { return impl_->hand_model; }
 const ObjectModel& Tracker::objectModel() const { return impl_->object_model; }
-const InputPipeline& Tracker::lastInput() const { return impl_->input; }
+const InputPipeline& Tracker::lastInput() const { return impl_->frame_input.pipeline(); }
 const CameraIntrinsics& Tracker::workingCamera() const { return impl_->camera; }
-RgbdFrameView Tracker::lastReducedFrame() const {
-  return impl_->last_reduced ? impl_->reduced.view() : RgbdFrameView();
-}
+RgbdFrameView Tracker::lastReducedFrame() const { return impl_->frame_input.lastReducedFrame(); }
 const VisibilityMap& Tracker::lastVisibility() const { return impl_->visibility; }
-const PartHistograms& Tracker::lastPartHistograms() const { return impl_->histograms; }
+const PartHistograms& Tracker::lastPartHistograms() const {
+  return impl_->frame_input.histograms();
+}
 
 }  // namespace HOTRACK_ABI_NAMESPACE
 }  // namespace hotrack
