@@ -111,6 +111,14 @@ struct Tracker::Impl {
   void fillResult(const ScenePose& pose, TrackResult* result);
   Status measureScale(const ScenePose& best);
   HandRegionHint handRegionHint();
+  // The stages of trackFrame after the frame-input stage, in order.
+  void noHand(TrackResult* result);
+  Status initialiseStage(internal::InitWorkspace& ws, bool has_object, TrackStatus* status,
+                         TrackResult* result);
+  Status visibilityStage(internal::InitWorkspace& ws, TrackResult* result);
+  Status optimiseStage(internal::InitWorkspace& ws, bool has_object, int* chosen,
+                       TrackResult* result);
+  Status historyStage(TrackStatus status, int chosen, TrackResult* result);
 };
 
 // What the hand finder knows before the frame: the hand's size, and while tracking the last
@@ -364,46 +372,24 @@ Status Tracker::Impl::measureScale(const ScenePose& best) {
   return Status();
 }
 
-Status Tracker::Impl::trackFrame(const RgbdFrameView& full_frame, TrackResult* result) {
-  const Clock::time_point start = Clock::now();
-  result->ms = StageTimes();
-  result->frame_index = full_frame.index;
-  result->proposals = {};
-  result->touches = 0;
-  result->object_turned = false;
-  HOTRACK_RETURN_IF_ERROR(full_frame.validate(options.camera.width, options.camera.height)
-                              .withContext("frame"));
-  // 1–4: the frame-input stage (the hand found from its last centre while tracking).
-  const bool has_object = !object_model.empty();
-  HOTRACK_RETURN_IF_ERROR(frame_input.run(
-      full_frame, handRegionHint(),
-      initialised ? std::optional<Eigen::Matrix3d>(previous.hand.rotation) : std::nullopt,
-      has_object, classifier.get(), &result->ms));
-  const internal::FrameInput& in = frame_input.input();
-  const DataMixture& hand_data = in.handData();
-  const DataMixture& object_data = in.objectData();
-  result->hand_data_gaussians = hand_data.size();
-  result->object_data_gaussians = object_data.size();
-  if (!in.mixtures.ok() && in.mixtures.code() != StatusCode::kNotFound) return in.mixtures;
-  if (!in.has_hand) {
-    // No hand: keep the last pose, re-initialise when it comes back (§8 "fast recovery").
-    result->status = TrackStatus::kNoHand;
-    initialised = false;
-    poor_frames = 0;
-    fillResult(previous, result);
-    // The object is searched for again too: it may have moved while the hand was away.
-    object_initialised = false;
-    result->confidence = 0;
-    result->ms.total = msSince(start);
-    return Status();
-  }
+// The frame without a hand: keep the last pose, re-initialise when it comes back (§8 "fast
+// recovery"). The object is searched for again too: it may have moved while the hand was away.
+void Tracker::Impl::noHand(TrackResult* result) {
+  result->status = TrackStatus::kNoHand;
+  initialised = false;
+  poor_frames = 0;
+  fillResult(previous, result);
+  object_initialised = false;
+  result->confidence = 0;
+}
 
-  // Automatic initialisation from the frame alone.
-  TrackStatus status = TrackStatus::kTracked;
-  internal::InitWorkspace ws;
-  fillInitWorkspace(&ws, in.data_self_overlap);
-  Clock::time_point t = Clock::now();
-  if (has_object && !object_initialised && !object_data.empty()) {
+// Automatic initialisation from the frame alone: the object when it is not tracked, then the
+// hand (and both again) when the hand is not. ms.initialise stays 0 on tracked frames.
+Status Tracker::Impl::initialiseStage(internal::InitWorkspace& ws, bool has_object,
+                                      TrackStatus* status, TrackResult* result) {
+  const internal::FrameInput& in = frame_input.input();
+  const Clock::time_point t = Clock::now();
+  if (has_object && !object_initialised && !in.objectData().empty()) {
     HOTRACK_RETURN_IF_ERROR(internal::searchObjectPose(ws, &previous.object));
     before_previous.object = previous.object;
     object_initialised = true;
@@ -419,24 +405,34 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& full_frame, TrackResult* r
     touches.clear();
     initialised = true;
     poor_frames = 0;
-    status = TrackStatus::kInitialised;
+    *status = TrackStatus::kInitialised;
     result->ms.initialise = msSince(t);
   }
+  return Status();
+}
 
-  // 5: visibility f_i, f̂_i and the touch set at the last pose (§5, §7).
-  t = Clock::now();
+// 5: visibility f_i, f̂_i and the touch set at the last pose (§5, §7), and the energies'
+// inputs of this frame.
+Status Tracker::Impl::visibilityStage(internal::InitWorkspace& ws, TrackResult* result) {
+  const Clock::time_point t = Clock::now();
   HOTRACK_RETURN_IF_ERROR(visibilityAndTouchesAt(ws, previous));
   inputs = internal::workspaceInputs(ws, previous, before_previous);
   inputs.occlusion_weights = visibility.occlusionWeights().data();
   useTouches(result);
+  const internal::FrameInput& in = frame_input.input();
   if (in.silhouette_px != nullptr) {
     inputs.silhouette_distance_px = in.silhouette_px;
     inputs.silhouette_camera = camera;
   }
   result->ms.visibility += msSince(t);
+  return Status();
+}
 
-  // 6: the proposals, concurrently, and the selection of Eq. (2).
-  t = Clock::now();
+// 6: the proposals, concurrently, the selection of Eq. (2) and the object's quarter turns.
+// Returns the chosen proposal's index in *chosen.
+Status Tracker::Impl::optimiseStage(internal::InitWorkspace& ws, bool has_object, int* chosen,
+                                    TrackResult* result) {
+  const Clock::time_point t = Clock::now();
   const bool run0 = options.proposals != ProposalMode::kLabelOnly;
   const bool run1 = options.proposals != ProposalMode::kAlignOnly;
   if (run0 && run1 && worker) {
@@ -449,19 +445,20 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& full_frame, TrackResult* r
   }
   for (int k = 0; k < 2; ++k) {
     const bool ran = k == 0 ? run0 : run1;
-    if (ran) HOTRACK_RETURN_IF_ERROR(proposals[k]->status.withContext("proposal " + std::to_string(k)));
+    if (ran)
+      HOTRACK_RETURN_IF_ERROR(proposals[k]->status.withContext("proposal " + std::to_string(k)));
   }
-  int chosen = run0 ? 0 : 1;
+  *chosen = run0 ? 0 : 1;
   if (run0 && run1 &&
       proposals[1]->energies.val < options.label_preference * proposals[0]->energies.val) {
-    chosen = 1;
+    *chosen = 1;
   }
   for (int k = 0; k < 2; ++k) {
     const bool ran = k == 0 ? run0 : run1;
     if (ran) result->proposals[std::size_t(k)] = proposals[k]->energies;
   }
-  result->chosen_proposal = chosen;
-  ScenePose& best = proposals[chosen]->pose;
+  result->chosen_proposal = *chosen;
+  ScenePose& best = proposals[*chosen]->pose;
   result->object_turned = false;
   if (has_object && options.object_turns) {
     HOTRACK_RETURN_IF_ERROR(internal::turnObjectIfBetter(
@@ -480,22 +477,26 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& full_frame, TrackResult* r
       useTouches(result);
       inputs.previous.object.rotation = best.object.rotation;
       inputs.before_previous.object = inputs.previous.object;
-      Proposal& p = *proposals[chosen];
+      Proposal& p = *proposals[*chosen];
       HOTRACK_RETURN_IF_ERROR(p.optimizer->minimize(*p.objective, inputs, &p.pose, &p.report)
-                                  .withContext("proposal " + std::to_string(chosen)));
+                                  .withContext("proposal " + std::to_string(*chosen)));
       fillEnergies(p);
-      HOTRACK_RETURN_IF_ERROR(p.status.withContext("proposal " + std::to_string(chosen)));
-      result->proposals[std::size_t(chosen)] = p.energies;
+      HOTRACK_RETURN_IF_ERROR(p.status.withContext("proposal " + std::to_string(*chosen)));
+      result->proposals[std::size_t(*chosen)] = p.energies;
     }
   }
   result->ms.optimise = msSince(t);
+  return Status();
+}
 
-  // 7: confidence, loss, history, the hand's size.
+// 7: confidence, loss, the hand's size (timed with the optimisation), history, the result.
+Status Tracker::Impl::historyStage(TrackStatus status, int chosen, TrackResult* result) {
+  const ScenePose& best = proposals[chosen]->pose;
   result->confidence = std::clamp(proposals[chosen]->similarity, 0.0, 1.0);
   if (options.estimate_hand_scale && !scale_estimate.frozen() &&
       status == TrackStatus::kTracked &&
       result->confidence >= options.hand_scale_min_confidence) {
-    t = Clock::now();
+    const Clock::time_point t = Clock::now();
     HOTRACK_RETURN_IF_ERROR(measureScale(best).withContext("hand scale"));
     result->ms.optimise += msSince(t);
   }
@@ -517,6 +518,44 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& full_frame, TrackResult* r
   result->hand_scale = hand_model.scale();
   result->hand_scale_frozen = !options.estimate_hand_scale || scale_estimate.frozen();
   if (status == TrackStatus::kLost) object_initialised = false;  // re-initialise it as well
+  return Status();
+}
+
+// The frame path of architecture.md: each stage entered once, in order, each timed in
+// result->ms (the frame-input stage times its own parts).
+Status Tracker::Impl::trackFrame(const RgbdFrameView& full_frame, TrackResult* result) {
+  const Clock::time_point start = Clock::now();
+  result->ms = StageTimes();
+  result->frame_index = full_frame.index;
+  result->proposals = {};
+  result->touches = 0;
+  result->object_turned = false;
+  HOTRACK_RETURN_IF_ERROR(
+      full_frame.validate(options.camera.width, options.camera.height).withContext("frame"));
+  // 1–4: the frame-input stage (the hand found from its last centre while tracking).
+  const bool has_object = !object_model.empty();
+  HOTRACK_RETURN_IF_ERROR(frame_input.run(
+      full_frame, handRegionHint(),
+      initialised ? std::optional<Eigen::Matrix3d>(previous.hand.rotation) : std::nullopt,
+      has_object, classifier.get(), &result->ms));
+  const internal::FrameInput& in = frame_input.input();
+  result->hand_data_gaussians = in.handData().size();
+  result->object_data_gaussians = in.objectData().size();
+  if (!in.mixtures.ok() && in.mixtures.code() != StatusCode::kNotFound) return in.mixtures;
+  if (!in.has_hand) {
+    noHand(result);
+    result->ms.total = msSince(start);
+    return Status();
+  }
+
+  internal::InitWorkspace ws;
+  fillInitWorkspace(&ws, in.data_self_overlap);
+  TrackStatus status = TrackStatus::kTracked;
+  HOTRACK_RETURN_IF_ERROR(initialiseStage(ws, has_object, &status, result));
+  HOTRACK_RETURN_IF_ERROR(visibilityStage(ws, result));
+  int chosen = 0;
+  HOTRACK_RETURN_IF_ERROR(optimiseStage(ws, has_object, &chosen, result));
+  HOTRACK_RETURN_IF_ERROR(historyStage(status, chosen, result));
   result->ms.total = msSince(start);
   return Status();
 }
