@@ -48,6 +48,9 @@ endif()
 find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(src)
+if(HOTRACK_BUILD_TESTS OR HOTRACK_BUILD_BENCHMARKS)
+  add_subdirectory(tests/support)  # fixtures over private code, outside the library
+endif()
 
 if(HOTRACK_BUILD_TESTS)
   enable_testing()

@@ -8,7 +8,7 @@ file(GLOB _benches CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc")
 foreach(_src IN LISTS _benches)
   get_filename_component(_name ${_src} NAME_WE)
   add_executable(${_name} ${_src})
-  target_link_libraries(${_name} PRIVATE hotrack_internal benchmark::benchmark hotrack_warnings)
+  target_link_libraries(${_name} PRIVATE hotrack_fixtures benchmark::benchmark hotrack_warnings)
   set_target_properties(${_name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/benchmarks)
   if(HOTRACK_BUILD_TESTS)
     add_test(NAME benchmark/${_name}_smoke

@@ -7,7 +7,7 @@
 //                      step of N lanes) over the very visits of this image, no arithmetic and no
 //                      dependencies — what the memory system allows.
 // Forests: "random", 3 trees of depth 20 grown with random splits on images 0–7 (see
-// forest/inference_random_forest.h: paths as long and varied as a trained forest's), and
+// support/inference_random_forest.h: paths as long and varied as a trained forest's), and
 // "hand_arm", the shipped models/forest/hand_arm.htf when it exists (or the file named by
 // HOTRACK_FOREST_MODEL), and "parts_front_turned", the shipped parts_front.htf (or
 // HOTRACK_PARTS_MODEL) on every foreground pixel, its offsets turned by the image's forearm frame
@@ -37,7 +37,7 @@
 #include "forest/forest_frame.h"
 #include "forest/forest_inference.h"
 #include "forest/forest_io.h"
-#include "forest/inference_random_forest.h"
+#include "support/inference_random_forest.h"
 
 namespace {
 

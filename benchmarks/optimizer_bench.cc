@@ -1,6 +1,6 @@
 // Gradient descent (the paper's, §6) against L-BFGS, each with the model metric and with fixed
 // levers (optimizer.h), at 5, 10, 20 and 40 evaluations, minimising E_align on rendered
-// hand-and-box frames (optim/rendered_scene.h: 320×240, 450 mm) from perturbed starts (10 mm,
+// hand-and-box frames (support/rendered_scene.h: 320×240, 450 mm) from perturbed starts (10 mm,
 // 0.1 rad for hand and box, ±0.2 rad on every joint angle).
 //
 // Time: one minimize per benchmark iteration, cycling through 10 starts (2 frames × 5 seeds);
@@ -20,7 +20,7 @@
 
 #include "hotrack/energy.h"
 #include "hotrack/optimizer.h"
-#include "optim/rendered_scene.h"
+#include "support/rendered_scene.h"
 
 namespace {
 

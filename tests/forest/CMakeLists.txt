@@ -1,4 +1,4 @@
-hotrack_add_module_tests(forest LINK hotrack_internal)
+hotrack_add_module_tests(forest LINK hotrack_fixtures)
 
 # The forest file loader's fuzz target (fuzz/forest_loader_fuzz.cc), for clang's libFuzzer:
 # configure with -DCMAKE_CXX_COMPILER=clang++ -DHOTRACK_FUZZ=ON. The loader's sources are

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "energy/pair_kernels.h"
-#include "forest/inference_random_forest.h"
+#include "support/inference_random_forest.h"
 #include "support/allocation_counter.h"
 
 namespace hotrack::internal {

@@ -1,1 +1,1 @@
-hotrack_add_module_tests(optim LINK hotrack_internal)
+hotrack_add_module_tests(optim LINK hotrack_fixtures)

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "energy/posed_scene.h"
-#include "optim/rendered_scene.h"
+#include "support/rendered_scene.h"
 
 namespace {
 

@@ -1,8 +1,8 @@
-// The optimiser on the real energies of a rendered hand-and-box frame (optim/rendered_scene.h):
+// The optimiser on the real energies of a rendered hand-and-box frame (support/rendered_scene.h):
 // from the true pose perturbed (10 mm and 0.1 rad for the hand and the box, ±0.2 rad on every
 // joint angle), E_align goes down in 10 iterations, the pose gets near the truth in 100, and
 // L-BFGS gets lower than gradient descent for the same number of evaluations.
-#include "optim/rendered_scene.h"
+#include "support/rendered_scene.h"
 
 #include <gtest/gtest.h>
 #include <hotrack/energy.h>

@@ -11,7 +11,7 @@
 #include <cstdlib>
 #include <new>
 
-#include "optim/rendered_scene.h"
+#include "support/rendered_scene.h"
 
 #include "support/allocation_counter.h"
 

@@ -1,4 +1,4 @@
-// optim/rendered_scene.h — a rendered hand-and-box frame with everything the energies read,
+// support/rendered_scene.h — a rendered hand-and-box frame with everything the energies read,
 // and seeded perturbed start poses, for the optimiser's tests and benchmark. Header-only and
 // not part of the library: only tests/optim and benchmarks/optimizer_bench.cc include it.
 //

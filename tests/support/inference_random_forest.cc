@@ -1,4 +1,4 @@
-#include "forest/inference_random_forest.h"
+#include "support/inference_random_forest.h"
 
 #include <algorithm>
 #include <random>
@@ -101,7 +101,7 @@ Forest growRandomForest(const std::vector<ForestDepth>& images,
   Forest forest;
   forest.layer = options.layer;
   forest.provenance.seed = options.seed;
-  forest.provenance.training_set = "random splits (forest/inference_random_forest.h)";
+  forest.provenance.training_set = "random splits (support/inference_random_forest.h)";
   // Samples of no image or outside theirs, or of a class outside the layer's, are left out.
   std::vector<ForestSample> usable;
   for (const ForestSample& s : samples) {

@@ -1,4 +1,4 @@
-// forest/inference_random_forest.h — forests grown with random splits on sample pixels, for the
+// support/inference_random_forest.h — forests grown with random splits on sample pixels, for the
 // inference tests and benchmark: no training cost, yet paths as long and as varied as a trained
 // forest's (a node splits while it holds enough samples and is above the maximum depth), and
 // probes that fall on the hand, the arm and off them as a trained forest's do.
