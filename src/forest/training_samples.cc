@@ -8,10 +8,11 @@
 #include <mutex>
 #include <thread>
 
+#include "core/option_check.h"
 #include "forest/forest_training.h"
 #include "forest/training_rng.h"
 #include "hotrack/sequence.h"
-#include "core/option_check.h"
+#include "segmentation/depth_cut.h"
 
 namespace hotrack::internal {
 
@@ -110,13 +111,10 @@ SampleImage sampleImage(const std::uint16_t* depth, const std::uint8_t* labels, 
   SampleImage out;
   out.viewpoint = viewpoint;
   // The segmentation's depth cut, on raw values (SegmentedFrame::compute).
-  const double lo_d = std::max(1.0, std::ceil(options.depth.near_mm / depth_scale_mm));
-  const double hi_d = std::min(65535.0, std::floor(options.depth.far_mm / depth_scale_mm));
-  if (lo_d > hi_d) return out;
-  const auto lo = static_cast<std::uint16_t>(lo_d), hi = static_cast<std::uint16_t>(hi_d);
+  const internal::RawDepthCut cut = internal::rawDepthCut(options.depth, depth_scale_mm);
+  if (cut.empty()) return out;
   auto foreground = [&](std::size_t p) {
-    return depth[p] >= lo && depth[p] <= hi &&
-           labels[p] < static_cast<std::uint8_t>(PartLabel::kObject);
+    return cut.keeps(depth[p]) && labels[p] < static_cast<std::uint8_t>(PartLabel::kObject);
   };
 
   int x_min = width, x_max = -1, y_min = height, y_max = -1;

@@ -5,10 +5,11 @@
 #include <opencv2/imgproc.hpp>
 #include <string>
 
+#include "core/option_check.h"
 #include "hotrack/segmentation.h"
 #include "segmentation/binary_morphology.h"
 #include "segmentation/color_mask.h"
-#include "core/option_check.h"
+#include "segmentation/depth_cut.h"
 
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {
@@ -89,10 +90,9 @@ Status SegmentedFrame::compute(const RgbdFrameView& frame, const DepthRangeOptio
   // Pass 1: the bounding box of the kept readings. The range cut is done on the raw values
   // (raw · scale in [near, far]), so the loop is compares only.
   const double scale = frame.depth_scale_mm;
-  const double lo_d = std::max(1.0, std::ceil(depth_options.near_mm / scale));
-  const double hi_d = std::min(65535.0, std::floor(depth_options.far_mm / scale));
-  if (lo_d > hi_d) return Status();  // the range holds no raw value: nothing is kept
-  const auto lo = static_cast<std::uint16_t>(lo_d), hi = static_cast<std::uint16_t>(hi_d);
+  const internal::RawDepthCut cut = internal::rawDepthCut(depth_options, scale);
+  if (cut.empty()) return Status();  // the range holds no raw value: nothing is kept
+  const std::uint16_t lo = cut.lo, hi = cut.hi;
   // kept(d) ⇔ lo <= d <= hi, as one unsigned compare so that the counting loop vectorises.
   const auto range = static_cast<std::uint16_t>(hi - lo);
   auto kept = [lo, range](std::uint16_t d) { return static_cast<std::uint16_t>(d - lo) <= range; };
