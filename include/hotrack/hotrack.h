@@ -1,4 +1,7 @@
-// hotrack/hotrack.h — the whole public API in one include.
+// hotrack/hotrack.h — the public API in one include, without OpenCV: the OpenCV interop and
+// the overlays (hotrack/opencv.h, hotrack/input_overlay.h, hotrack/tracking_overlay.h) take
+// cv::Mat and are included on their own, so that a program that does not use them does not
+// compile OpenCV's headers.
 #pragma once
 
 #include "hotrack/camera.h"
@@ -11,11 +14,9 @@
 #include "hotrack/gradient_check.h"
 #include "hotrack/groundtruth.h"
 #include "hotrack/hand_model.h"
-#include "hotrack/input_overlay.h"
 #include "hotrack/input_pipeline.h"
 #include "hotrack/mesh_hand.h"
 #include "hotrack/object_model.h"
-#include "hotrack/opencv.h"
 #include "hotrack/optimizer.h"
 #include "hotrack/part_classifier.h"
 #include "hotrack/pose.h"
@@ -27,6 +28,5 @@
 #include "hotrack/synth.h"
 #include "hotrack/tracked_table.h"
 #include "hotrack/tracker.h"
-#include "hotrack/tracking_overlay.h"
 #include "hotrack/version.h"
 #include "hotrack/visibility.h"
