@@ -10,6 +10,7 @@ packages=(
   libopencv-dev  # the meta package: only it ships OpenCVConfig.cmake
   libgtest-dev libgmock-dev googletest
   libbenchmark-dev
+  libbenchmark-tools  # compare.py: scripts/bench.sh --compare
   libcli11-dev
   libhwy-dev
   nlohmann-json3-dev  # summary.json and eval --json; tinygltf's JSON parser
