@@ -51,6 +51,7 @@
 #include "energy/coverage_kernel.h"
 #include "energy/pair_kernels.h"
 #include "energy/posed_scene.h"
+#include "energy/terms.h"
 #include "hotrack/energy.h"
 
 namespace {

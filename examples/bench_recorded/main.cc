@@ -41,6 +41,13 @@ struct Term {
   std::vector<double> value_ns, gradient_ns;  // one per frame
 };
 
+// A built-in term with the tracker's energy options; null only if those were invalid.
+std::unique_ptr<hotrack::EnergyTerm> term(hotrack::EnergyTermKind kind,
+                                          const hotrack::EnergyOptions& options) {
+  auto made = hotrack::makeEnergyTerm(kind, options);
+  return made ? std::move(made).value() : nullptr;
+}
+
 // The centre of a mixture's Gaussians (the mixture is not empty).
 Eigen::Vector3d centre(const hotrack::DataMixture& m) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -134,11 +141,18 @@ int main(int argc, char** argv) {
 
   // The terms, with the tracker's options (normalised E_a, β = 0.3) and the paper's weights.
   std::vector<Term> terms;
-  terms.push_back({"E_a alignment", std::make_unique<hotrack::AlignmentTerm>(tracker.energy), {}, {}});
-  terms.push_back({"E_s semantic", std::make_unique<hotrack::SemanticTerm>(tracker.energy), {}, {}});
-  terms.push_back({"E_p joint limits", std::make_unique<hotrack::JointLimitTerm>(), {}, {}});
-  terms.push_back({"E_t temporal", std::make_unique<hotrack::TemporalTerm>(), {}, {}});
-  terms.push_back({"E_o occlusion", std::make_unique<hotrack::OcclusionTerm>(), {}, {}});
+  terms.push_back(
+      {"E_a alignment", term(hotrack::EnergyTermKind::kAlignment, tracker.energy), {}, {}});
+  terms.push_back(
+      {"E_s semantic", term(hotrack::EnergyTermKind::kSemantic, tracker.energy), {}, {}});
+  terms.push_back(
+      {"E_p joint limits", term(hotrack::EnergyTermKind::kJointLimits, tracker.energy), {}, {}});
+  terms.push_back(
+      {"E_t temporal", term(hotrack::EnergyTermKind::kTemporal, tracker.energy), {}, {}});
+  terms.push_back(
+      {"E_o occlusion", term(hotrack::EnergyTermKind::kOcclusion, tracker.energy), {}, {}});
+  for (const Term& t : terms)
+    if (!t.energy) return fail(hotrack::invalidArgument("energy options: " + t.name));
   for (auto [kind, name] : {std::make_pair(hotrack::EnergyKind::kAlign, "E_align (Eq. 3)"),
                             std::make_pair(hotrack::EnergyKind::kLabel, "E_label (Eq. 4)"),
                             std::make_pair(hotrack::EnergyKind::kVal, "E_val")}) {

@@ -1,16 +1,17 @@
 // hotrack/energy.h — the tracking energies of Sridhar et al., ECCV 2016, §6–7, Eq. (2)–(11):
-// one class per term behind one interface, each giving its value and, optionally, its analytic
-// gradient with respect to the scene's 32 parameters (26 hand, 6 object).
+// one interface (EnergyTerm), the built-in terms made by kind (makeEnergyTerm), their weighted
+// sums (CombinedEnergy) and terms of your own (PoseTerm); each gives its value and, optionally,
+// its analytic gradient with respect to the scene's 32 parameters (26 hand, 6 object).
 //
-//   E_a  AlignmentTerm   Eq. (5)  ∫ (M_dh − M_h)² + (M_do − M_o)², model weights w_i = f_i
-//   E_s  SemanticTerm    Eq. (6)  label-matched attraction, cut-off r_max, best-class probability
-//   E_p  JointLimitTerm  Eq. (8)  soft joint limits
-//   E_t  TemporalTerm    Eq. (9)  constant velocity from the last two poses
-//   E_c  ContactTerm     Eq. (10) touch constraints between fingertips and the object
-//   E_o  OcclusionTerm   Eq. (11) occluded hand parts keep their joint angles
-//   E_f  SilhouetteTerm      object Gaussians projecting outside the silhouette (not in §6)
-//   E_fh HandSilhouetteTerm  hand Gaussians projecting outside it (not in §6; w_fh 0 default)
-//   E_d  DataCoverageTerm    hand data that no hand model Gaussian explains (not in §6)
+//   E_a  kAlignment      Eq. (5)  ∫ (M_dh − M_h)² + (M_do − M_o)², model weights w_i = f_i
+//   E_s  kSemantic       Eq. (6)  label-matched attraction, cut-off r_max, best-class probability
+//   E_p  kJointLimits    Eq. (8)  soft joint limits
+//   E_t  kTemporal       Eq. (9)  constant velocity from the last two poses
+//   E_c  kContact        Eq. (10) touch constraints between fingertips and the object
+//   E_o  kOcclusion      Eq. (11) occluded hand parts keep their joint angles
+//   E_f  kSilhouette     object Gaussians projecting outside the silhouette (not in §6)
+//   E_fh kHandSilhouette hand Gaussians projecting outside it (not in §6; w_fh 0 by default)
+//   E_d  kCoverage       hand data that no hand model Gaussian explains (not in §6)
 //   E_align = E_a + w_p E_p + w_t E_t + w_c E_c + w_o E_o  + w_d E_d + w_f E_f + w_fh E_fh  (Eq. 3)
 //   E_label = E_a + w_s E_s + w_p E_p                      + w_d E_d + w_f E_f + w_fh E_fh  (Eq. 4)
 //   E_val   = E_a + w_p E_p                                                      (§6)
@@ -48,6 +49,7 @@ namespace hotrack {
 namespace internal {  // private: the posed model and gradient buffers (src/energy/)
 class PosedScene;
 class SceneGradient;
+struct EnergyTermAccess;
 }  // namespace internal
 
 inline namespace HOTRACK_ABI_NAMESPACE {
@@ -129,8 +131,8 @@ struct HOTRACK_EXPORT EnergyInputs {
   /// The touch set T (E_c); null with count 0: none.
   const TouchConstraint* touches = nullptr;
   int touch_count = 0;
-  /// The silhouette (SilhouetteTerm): the signed distance, in pixels, of each pixel to the
-  /// boundary of the foreground (hand or object depth), > 0 inside, < 0 outside; width × height
+  /// The silhouette (EnergyTermKind::kSilhouette): the signed distance, in pixels, of each pixel to
+  /// the boundary of the foreground (hand or object depth), > 0 inside, < 0 outside; width × height
   /// floats, row-major, in `camera`'s image. Null: the term is off.
   const float* silhouette_distance_px = nullptr;
   CameraIntrinsics silhouette_camera;
@@ -177,7 +179,7 @@ struct HOTRACK_EXPORT EnergyOptions {
   /// The paper's weights (w_p 0.1, …) are relative to an E_a whose scale it does not state;
   /// in mm³ they make the priors vanish beside E_a (≈ 10⁵). Default false (Eq. 5 as written).
   bool normalise_alignment = false;
-  /// τ of E_d's soft minimum over the hand Gaussians (DataCoverageTerm), mm; (0, 100],
+  /// τ of E_d's soft minimum over the hand Gaussians (EnergyTermKind::kCoverage), mm; (0, 100],
   /// default 2. Smaller follows the nearest Gaussian more sharply (and its jumps from one
   /// Gaussian to the next).
   double coverage_softness_mm = 2.0;
@@ -203,163 +205,53 @@ class HOTRACK_EXPORT EnergyTerm {
 
   /// E(X) into *value; when gradient is not null, dE/dδ (32 values) into it. No heap
   /// allocation once the term has seen the largest mixture. Errors (nothing written): invalid
-  /// inputs (EnergyInputs::validate), a pose that is not finite, a null value.
+  /// inputs (EnergyInputs::validate), a pose that is not finite, a null value, and a problem
+  /// of the term itself (lastStatus(): a PoseTerm's non-finite value or bad add).
   Status evaluate(const EnergyInputs& inputs, const ScenePose& pose, double* value,
                   double* gradient);
 
-  /// For CombinedEnergy and the library: adds weight · E to the return value's sum and
-  /// weight · dE/d(means, parameters) into *gradient (null: value only). Returns E unweighted.
-  virtual double accumulate(const internal::PosedScene& scene, double weight,
-                            internal::SceneGradient* gradient) = 0;
+  /// ok, or what went wrong inside the term in its last evaluation. The built-in terms are
+  /// always ok; a PoseTerm records its own problems ("pose term 'x': the value is not
+  /// finite"), and a CombinedEnergy gives the first of its terms'.
+  virtual const Status& lastStatus() const;
 
  protected:
   EnergyTerm();
 
  private:
+  friend class CombinedEnergy;
+  friend class PoseTerm;
+  friend struct internal::EnergyTermAccess;
+  // Adds weight · E to the return value's sum and weight · dE/d(means, parameters) into
+  // *gradient (null: value only); returns E unweighted. Implemented by the library's terms
+  // (src/energy) and by PoseTerm: the scene and gradient types are the library's own.
+  virtual double accumulate(const internal::PosedScene& scene, double weight,
+                            internal::SceneGradient* gradient) = 0;
+
   std::unique_ptr<internal::PosedScene> scene_;
   std::unique_ptr<internal::SceneGradient> gradient_;
 };
 
-/// E_a, Eq. (5), in closed form: for the hand (and likewise the object)
-///   Σ_ij f_i f_j O(h_i, h_j) − 2 Σ_ij f_i O(h_i, d_j) + data_self_overlap,
-/// O the overlap integral of two unnormalised isotropic Gaussians (pair_kernels.h).
-/// The object is rigid, so its model–model part depends only on the weights f_i: it is
-/// computed once and reused while the object model and its weights stay the same.
-class HOTRACK_EXPORT AlignmentTerm final : public EnergyTerm {
- public:
-  explicit AlignmentTerm(const EnergyOptions& options = {});
-  const char* name() const override { return "alignment"; }
-  double accumulate(const internal::PosedScene& scene, double weight,
-                    internal::SceneGradient* gradient) override;
-
-  /// The integrals of the last evaluation: ∫M_d² (the inputs' data_self_overlap), ∫M_m²
-  /// (Σ f_i f_j O_ij, before β) and ∫M_d M_m (Σ f_i O_ij); E_a = data + β model − 2 cross.
-  /// cross / √(data · model) is the cosine similarity of data and model (the tracker's
-  /// confidence).
-  struct Parts {
-    double data = 0;
-    double model = 0;
-    double cross = 0;
-  };
-  const Parts& lastParts() const { return parts_; }
-
- private:
-  double objectSelfOverlap(const internal::PosedScene& scene);
-
-  EnergyOptions options_;
-  std::vector<double> row_value_, row_grad_;
-  const ObjectModel* cached_object_ = nullptr;  // the object self-overlap's key…
-  std::vector<float> cached_weights_;           // …the weights it was computed with…
-  std::vector<IsotropicGaussian> cached_local_;  // …and the model's Gaussians
-  double cached_self_overlap_ = 0;
-  Parts parts_;
+/// The built-in terms (their classes are private, src/energy/terms.h), made by makeEnergyTerm.
+/// Each term's formula is in its class's comment there; the list at the top of this file says
+/// which equation each is.
+enum class EnergyTermKind {
+  kAlignment,       ///< E_a, Eq. (5), in closed form (reads EnergyOptions)
+  kSemantic,        ///< E_s, Eq. (6)–(7) (reads EnergyOptions)
+  kJointLimits,     ///< E_p, Eq. (8)
+  kTemporal,        ///< E_t, Eq. (9)
+  kContact,         ///< E_c, Eq. (10)
+  kOcclusion,       ///< E_o, Eq. (11)
+  kSilhouette,      ///< E_f: object Gaussians inside the silhouette (κ = 0.5)
+  kHandSilhouette,  ///< E_fh: hand Gaussians inside the silhouette (κ = 0.5)
+  kCoverage,        ///< E_d: hand data within σ of a hand Gaussian (reads EnergyOptions)
 };
 
-/// E_s, Eq. (6)–(7): every model Gaussian (regardless of visibility) against the data Gaussians
-/// of its kind (hand model–hand data, object model–object data) with a matching label. A hand
-/// data Gaussian without a classified part (kDataLabelHand) matches every hand part.
-class HOTRACK_EXPORT SemanticTerm final : public EnergyTerm {
- public:
-  explicit SemanticTerm(const EnergyOptions& options = {});
-  const char* name() const override { return "semantic"; }
-  double accumulate(const internal::PosedScene& scene, double weight,
-                    internal::SceneGradient* gradient) override;
-
- private:
-  EnergyOptions options_;
-  std::vector<double> row_value_, row_grad_;
-};
-
-/// E_p, Eq. (8): Σ over the 20 joint angles of the squared distance outside [lower, upper].
-class HOTRACK_EXPORT JointLimitTerm final : public EnergyTerm {
- public:
-  const char* name() const override { return "joint_limits"; }
-  double accumulate(const internal::PosedScene& scene, double weight,
-                    internal::SceneGradient* gradient) override;
-};
-
-/// E_t, Eq. (9): |r|², r = (X − X_{t−1}) − (X_{t−1} − X_{t−2}) over all 32 parameters; the
-/// rotations' differences are the axis-angle vectors log(R R_{t−1}ᵀ) and log(R_{t−1} R_{t−2}ᵀ).
-class HOTRACK_EXPORT TemporalTerm final : public EnergyTerm {
- public:
-  const char* name() const override { return "temporal"; }
-  double accumulate(const internal::PosedScene& scene, double weight,
-                    internal::SceneGradient* gradient) override;
-};
-
-/// E_c, Eq. (10): Σ_T (|μ_k − μ_l|² − t_d²)².
-class HOTRACK_EXPORT ContactTerm final : public EnergyTerm {
- public:
-  const char* name() const override { return "contact"; }
-  double accumulate(const internal::PosedScene& scene, double weight,
-                    internal::SceneGradient* gradient) override;
-};
-
-/// E_o, Eq. (11): Σ_i (1 − f̂_i) Σ_{j ∈ H_i} (x_j − x_j^{t−1})² over the hand Gaussians, H_i the
-/// joint angles that move Gaussian i (HandGaussianInfo::dof_mask; global DOFs excluded).
-class HOTRACK_EXPORT OcclusionTerm final : public EnergyTerm {
- public:
-  const char* name() const override { return "occlusion"; }
-  double accumulate(const internal::PosedScene& scene, double weight,
-                    internal::SceneGradient* gradient) override;
-};
-
-/// E_f (not in the paper): each visible object Gaussian's disc of radius κσ must project inside
-/// the foreground silhouette (hand or object pixels; the hand may hide the object):
-/// Σ_i f_i max(0, κσ_i − s(π(μ_i))·z_i/f)², s the signed distance of EnergyInputs, in mm².
-/// With a fixed f_i, E_a's model–model part is constant for the rigid object, so nothing in E_a
-/// stops visible object Gaussians from hanging over empty space; with one face visible a box
-/// then turns about its long axis to show a wider face (docs/accuracy.md).
-class HOTRACK_EXPORT SilhouetteTerm final : public EnergyTerm {
- public:
-  /// κ, the fraction of σ that must be inside; default 0.5.
-  explicit SilhouetteTerm(double kappa = 0.5) : kappa_(kappa) {}
-  const char* name() const override { return "silhouette"; }
-  double accumulate(const internal::PosedScene& scene, double weight,
-                    internal::SceneGradient* gradient) override;
-
- private:
-  double kappa_;
-};
-
-/// E_fh (not in the paper): every hand Gaussian's disc of radius κσ must project inside the
-/// foreground silhouette, Σ_i max(0, κσ_i − s(π(μ_i))·z_i/f)², mm². Hidden Gaussians count too:
-/// whatever hides a hand part (the object, another finger) is foreground itself. Without it, a
-/// finger that has drifted off its data into empty space costs E_a nothing more than its lost
-/// overlap, and the temporal and contact terms keep it there.
-class HOTRACK_EXPORT HandSilhouetteTerm final : public EnergyTerm {
- public:
-  /// κ, the fraction of σ that must be inside; default 0.5.
-  explicit HandSilhouetteTerm(double kappa = 0.5) : kappa_(kappa) {}
-  const char* name() const override { return "hand_silhouette"; }
-  double accumulate(const internal::PosedScene& scene, double weight,
-                    internal::SceneGradient* gradient) override;
-
- private:
-  double kappa_;
-};
-
-/// E_d (not in the paper): every hand data Gaussian should lie within σ of some hand model
-/// Gaussian. Per data Gaussian j, g_ij = |d_j − μ_i| − σ_i and its soft minimum over the 30
-/// hand Gaussians s_j = −τ log Σ_i exp(−g_ij/τ); then
-///   E_d = (1/N) Σ_j ρ(max(0, s_j)),  ρ(s) = c² s² / (s² + c²),  mm²,
-/// N the number of hand data Gaussians, τ and c from EnergyOptions (coverage_softness_mm,
-/// coverage_outlier_mm). E_a rewards the model for the data it overlaps but charges nothing for
-/// the data it leaves unexplained: seen from its side, the hand that rolls its palm toward the
-/// camera brings more Gaussians into view and lowers E_a while fingers' data go uncovered
-/// (docs/accuracy.md). E_d is that missing data-to-model direction. Every hand Gaussian counts,
-/// visible or not; the object's data are not read.
-class HOTRACK_EXPORT DataCoverageTerm final : public EnergyTerm {
- public:
-  explicit DataCoverageTerm(const EnergyOptions& options = {});
-  const char* name() const override { return "coverage"; }
-  double accumulate(const internal::PosedScene& scene, double weight,
-                    internal::SceneGradient* gradient) override;
-
- private:
-  double tau_, c2_;
-  EnergyPrecision precision_;
-};
+/// A new term of `kind`, named as EnergyTerm::name says ("alignment", "semantic",
+/// "joint_limits", "temporal", "contact", "occlusion", "silhouette", "hand_silhouette",
+/// "coverage"). Errors: an unknown kind, invalid options (EnergyOptions::validate).
+HOTRACK_EXPORT Expected<std::unique_ptr<EnergyTerm>> makeEnergyTerm(
+    EnergyTermKind kind, const EnergyOptions& options = {});
 
 /// The largest weight EnergyWeights::validate accepts: far above any useful weight (the largest
 /// default is 1), it keeps the weighted sum of terms finite (a weight of 1e300 overflows it into
@@ -374,13 +266,13 @@ struct HOTRACK_EXPORT EnergyWeights {
   double semantic = 3e-7;    ///< w_s; [0, 10^6], default 3·10⁻⁷
   double contact = 5e-7;     ///< w_c; [0, 10^6], default 5·10⁻⁷
   double occlusion = 1.0;    ///< w_o; [0, 10^6], default 1.0
-  /// w_f of the object's silhouette term (SilhouetteTerm, not in the paper), mm⁻²; [0, 10^6],
+  /// w_f of the object's silhouette term (kSilhouette, not in the paper), mm⁻²; [0, 10^6],
   /// default 0.002 (docs/accuracy.md).
   double silhouette = 0.002;
-  /// w_fh of the hand's silhouette term (HandSilhouetteTerm, not in the paper), mm⁻²;
+  /// w_fh of the hand's silhouette term (kHandSilhouette, not in the paper), mm⁻²;
   /// [0, 10^6], default 0 (off) until measured (docs/accuracy.md).
   double hand_silhouette = 0.0;
-  /// w_d of the data-coverage term (DataCoverageTerm, not in the paper), mm⁻²; [0, 10^6],
+  /// w_d of the data-coverage term (kCoverage, not in the paper), mm⁻²; [0, 10^6],
   /// default 0 (off; the tracker's default is 0.015, trackerWeightDefaults).
   double coverage = 0.0;
   /// ok, or an error naming the field ("weights.semantic = -1: must be finite and >= 0, at
@@ -405,8 +297,8 @@ class HOTRACK_EXPORT CombinedEnergy final : public EnergyTerm {
                                                           const EnergyWeights& weights = {},
                                                           const EnergyOptions& options = {});
   const char* name() const override;
-  double accumulate(const internal::PosedScene& scene, double weight,
-                    internal::SceneGradient* gradient) override;
+  /// The first of its terms' lastStatus() that is not ok (ok when none).
+  const Status& lastStatus() const override;
 
   /// Adds `term` with `weight` to the sum (a term of your own: see PoseTerm below). The energy
   /// owns it from then on and evaluates it on the energy's thread. Errors (nothing added): a null
@@ -421,6 +313,8 @@ class HOTRACK_EXPORT CombinedEnergy final : public EnergyTerm {
 
  private:
   explicit CombinedEnergy(EnergyKind kind);
+  double accumulate(const internal::PosedScene& scene, double weight,
+                    internal::SceneGradient* gradient) override;
   EnergyKind kind_;
   std::vector<std::unique_ptr<EnergyTerm>> terms_;
   std::vector<double> weights_;
@@ -531,24 +425,20 @@ class HOTRACK_EXPORT PoseTerm : public EnergyTerm {
   /// times per frame and proposal: keep it cheap and free of heap allocation.
   virtual double energy(const PoseTermView& scene, PoseTermGradient* gradient) = 0;
 
-  /// Like EnergyTerm::evaluate, but a problem of the term itself (a non-finite value, a bad add)
-  /// is returned as an error (lastStatus()) instead of a NaN value.
-  Status evaluate(const EnergyInputs& inputs, const ScenePose& pose, double* value,
-                  double* gradient);
-
-  /// The bridge for CombinedEnergy and the library: calls energy() and adds weight · its
-  /// gradient. On a problem of the term it records lastStatus() and returns NaN (and writes NaN
-  /// into the gradient) so that every caller (optimiser, checkGradient, tracker) fails.
-  double accumulate(const internal::PosedScene& scene, double weight,
-                    internal::SceneGradient* gradient) final;
-
-  /// ok, or what went wrong in the last evaluation ("pose term 'x': the value is not finite").
-  const Status& lastStatus() const { return last_status_; }
+  /// ok, or what went wrong in the last evaluation ("pose term 'x': the value is not finite");
+  /// evaluate() returns it as its error.
+  const Status& lastStatus() const final { return last_status_; }
 
  protected:
   PoseTerm();
 
  private:
+  // The bridge for CombinedEnergy and the library: calls energy() and adds weight · its
+  // gradient. On a problem of the term it records lastStatus() and returns NaN (and writes NaN
+  // into the gradient) so that every caller (optimiser, checkGradient, tracker) fails.
+  double accumulate(const internal::PosedScene& scene, double weight,
+                    internal::SceneGradient* gradient) final;
+
   Status last_status_;
 };
 

@@ -5,8 +5,8 @@
 // left-multiplied rotation vectors about the camera axes (so a step is a true rotation, never a
 // move in some angle chart), joint angles in rad. Use it on your own frames and terms:
 //
-//   hotrack::AlignmentTerm term;
-//   auto report = hotrack::checkGradient(term, inputs, pose);
+//   auto term = hotrack::makeEnergyTerm(hotrack::EnergyTermKind::kAlignment);
+//   auto report = hotrack::checkGradient(**term, inputs, pose);
 //   if (!report->passed) std::cerr << report->summary();
 #pragma once
 

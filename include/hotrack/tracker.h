@@ -83,7 +83,7 @@ inline EnergyOptions trackerEnergyDefaults() {
 /// The energy weights the tracker starts from: EnergyWeights with w_s = 10⁻⁷ instead of the
 /// paper's 3·10⁻⁷ (the paper's weights are relative to an E_a in mm³; the tracker divides E_a
 /// by ∫M_d², trackerEnergyDefaults, which leaves E_s three times too strong against it), and
-/// w_d = 0.015 mm⁻² for the data-coverage term E_d (DataCoverageTerm, not in the paper).
+/// w_d = 0.015 mm⁻² for the data-coverage term E_d (kCoverage, not in the paper).
 /// Chosen by measurement (docs/defaults.md).
 inline EnergyWeights trackerWeightDefaults() {
   EnergyWeights w;
@@ -154,7 +154,7 @@ struct HOTRACK_EXPORT TrackerOptions {
   bool two_threads = true;
   /// Confidence below which a frame counts as poorly explained; [0, 1], default 0.35.
   /// confidence = ∫M_d M_m / √(∫M_d² ∫M_m²), the cosine similarity of the data and model
-  /// mixtures (AlignmentTerm::Parts): 0 when they do not overlap, 1 when proportional.
+  /// mixtures (E_a's parts): 0 when they do not overlap, 1 when proportional.
   double lost_confidence = 0.35;
   /// Consecutive poorly explained frames after which tracking is lost and the next frame
   /// re-initialises; 1 to 1000, default 5.
@@ -208,9 +208,9 @@ struct ProposalEnergies {
   double label = 0;  ///< E_label (Eq. 4), proposal 1's objective
   double val = 0;    ///< E_val (§6), the selection
   double alignment = 0, semantic = 0, joint_limits = 0, temporal = 0, contact = 0, occlusion = 0;
-  double silhouette = 0;       ///< E_f (SilhouetteTerm), unweighted like the others
-  double hand_silhouette = 0;  ///< E_fh (HandSilhouetteTerm)
-  double coverage = 0;         ///< E_d (DataCoverageTerm)
+  double silhouette = 0;       ///< E_f (EnergyTermKind::kSilhouette), unweighted like the others
+  double hand_silhouette = 0;  ///< E_fh (EnergyTermKind::kHandSilhouette)
+  double coverage = 0;         ///< E_d (EnergyTermKind::kCoverage)
   int evaluations = 0;  ///< energy evaluations the optimiser made
 };
 

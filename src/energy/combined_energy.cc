@@ -5,6 +5,7 @@
 #include <string>
 
 #include "energy/posed_scene.h"
+#include "energy/terms.h"
 #include "hotrack/energy.h"
 
 namespace hotrack {
@@ -55,6 +56,12 @@ Status CombinedEnergy::add(std::unique_ptr<EnergyTerm> term, double weight) {
   weights_.push_back(weight);
   last_values_.push_back(0.0);
   return Status();
+}
+
+const Status& CombinedEnergy::lastStatus() const {
+  for (const std::unique_ptr<EnergyTerm>& term : terms_)
+    if (!term->lastStatus().ok()) return term->lastStatus();
+  return EnergyTerm::lastStatus();
 }
 
 const char* CombinedEnergy::name() const {

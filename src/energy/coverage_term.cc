@@ -5,6 +5,7 @@
 #include "energy/coverage_kernel.h"
 #include "energy/posed_scene.h"
 #include "energy/reference_kernels.h"
+#include "energy/terms.h"
 #include "hotrack/energy.h"
 
 namespace hotrack {

@@ -6,6 +6,7 @@
 #include "energy/pair_kernels.h"
 #include "energy/posed_scene.h"
 #include "energy/reference_kernels.h"
+#include "energy/terms.h"
 #include "hotrack/energy.h"
 
 namespace hotrack {
@@ -30,9 +31,35 @@ Status EnergyTerm::evaluate(const EnergyInputs& inputs, const ScenePose& pose, d
     g = gradient_.get();
   }
   const double e = accumulate(*scene_, 1.0, g);
+  // A problem of the term itself (a PoseTerm's): an error, nothing written.
+  if (!lastStatus().ok()) return lastStatus();
   if (g != nullptr) g->chain(*scene_, gradient);
   *value = e;
   return Status();
+}
+
+const Status& EnergyTerm::lastStatus() const {
+  static const Status ok;
+  return ok;
+}
+
+Expected<std::unique_ptr<EnergyTerm>> makeEnergyTerm(EnergyTermKind kind,
+                                                     const EnergyOptions& options) {
+  HOTRACK_RETURN_IF_ERROR(options.validate());
+  switch (kind) {
+    case EnergyTermKind::kAlignment: return std::unique_ptr<EnergyTerm>(new AlignmentTerm(options));
+    case EnergyTermKind::kSemantic: return std::unique_ptr<EnergyTerm>(new SemanticTerm(options));
+    case EnergyTermKind::kJointLimits: return std::unique_ptr<EnergyTerm>(new JointLimitTerm());
+    case EnergyTermKind::kTemporal: return std::unique_ptr<EnergyTerm>(new TemporalTerm());
+    case EnergyTermKind::kContact: return std::unique_ptr<EnergyTerm>(new ContactTerm());
+    case EnergyTermKind::kOcclusion: return std::unique_ptr<EnergyTerm>(new OcclusionTerm());
+    case EnergyTermKind::kSilhouette: return std::unique_ptr<EnergyTerm>(new SilhouetteTerm());
+    case EnergyTermKind::kHandSilhouette:
+      return std::unique_ptr<EnergyTerm>(new HandSilhouetteTerm());
+    case EnergyTermKind::kCoverage:
+      return std::unique_ptr<EnergyTerm>(new DataCoverageTerm(options));
+  }
+  return invalidArgument("makeEnergyTerm: unknown kind " + std::to_string(static_cast<int>(kind)));
 }
 
 namespace {

@@ -145,20 +145,5 @@ double PoseTerm::accumulate(const internal::PosedScene& scene, double weight,
   return nan;
 }
 
-Status PoseTerm::evaluate(const EnergyInputs& inputs, const ScenePose& pose, double* value,
-                          double* gradient) {
-  if (value == nullptr) return EnergyTerm::evaluate(inputs, pose, value, gradient);  // the error
-  // Into locals first: on an error nothing is written, as EnergyTerm::evaluate promises.
-  double v = 0;
-  std::array<double, kSceneNumParams> g{};
-  last_status_ = Status();
-  HOTRACK_RETURN_IF_ERROR(
-      EnergyTerm::evaluate(inputs, pose, &v, gradient != nullptr ? g.data() : nullptr));
-  if (!last_status_.ok()) return last_status_;
-  *value = v;
-  if (gradient != nullptr) std::copy(g.begin(), g.end(), gradient);
-  return Status();
-}
-
 }  // namespace HOTRACK_ABI_NAMESPACE
 }  // namespace hotrack

@@ -4,6 +4,7 @@
 
 #include "energy/energy_common.h"
 #include "energy/posed_scene.h"
+#include "energy/terms.h"
 #include "hotrack/energy.h"
 
 namespace hotrack {

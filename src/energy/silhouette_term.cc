@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "energy/posed_scene.h"
+#include "energy/terms.h"
 #include "hotrack/energy.h"
 
 namespace hotrack {

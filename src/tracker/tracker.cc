@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "energy/terms.h"
 #include "tracker/frame_input.h"
 #include "tracker/initialise.h"
 #include "tracker/proposal_worker.h"
@@ -209,19 +210,6 @@ void Tracker::Impl::fillInitWorkspace(internal::InitWorkspace* ws, double self_o
   ws->object_gaussians = &object_gaussians;
 }
 
-namespace {
-
-// The error a PoseTerm of the user recorded: it says more than the optimiser's "not finite".
-Status userTermError(const CombinedEnergy& energy) {
-  for (int i = 0; i < energy.termCount(); ++i) {
-    const auto* term = dynamic_cast<const PoseTerm*>(&energy.term(i));
-    if (term != nullptr && !term->lastStatus().ok()) return term->lastStatus();
-  }
-  return Status();
-}
-
-}  // namespace
-
 // Visibility f_i, f̂_i and the touch set at `pose` (§5, §7).
 Status Tracker::Impl::visibilityAndTouchesAt(internal::InitWorkspace& ws, const ScenePose& pose) {
   HOTRACK_RETURN_IF_ERROR(internal::computeVisibility(ws, pose));
@@ -241,8 +229,8 @@ void Tracker::Impl::runProposal(int k) {
   p.pose = previous;
   p.status = p.optimizer->minimize(*p.objective, inputs, &p.pose, &p.report);
   if (!p.status.ok()) {
-    const Status user = userTermError(*p.objective);
-    if (!user.ok()) p.status = user;
+    // The error a term of the user's recorded says more than the optimiser's "not finite".
+    if (!p.objective->lastStatus().ok()) p.status = p.objective->lastStatus();
     return;
   }
   fillEnergies(p);
@@ -278,10 +266,8 @@ void Tracker::Impl::fillEnergies(Proposal& p) {
   e.label = e.alignment + w.semantic * e.semantic + w.limits * e.joint_limits + shared;
   e.val = e.alignment + w.limits * e.joint_limits;
   for (Proposal::UserTerm& u : p.user_terms) {
-    auto* pose_term = dynamic_cast<PoseTerm*>(u.term.get());
     double v = 0;
-    Status s = pose_term ? pose_term->evaluate(inputs, p.pose, &v, nullptr)
-                         : u.term->evaluate(inputs, p.pose, &v, nullptr);
+    Status s = u.term->evaluate(inputs, p.pose, &v, nullptr);
     if (s.ok() && !std::isfinite(v)) {
       s = Status(StatusCode::kInvalidArgument,
                  std::string("energy term '") + u.term->name() + "': the value is not finite");

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "energy/energy_test_scenes.h"
+#include "energy/terms.h"
 #include "hotrack/energy.h"
 
 namespace hotrack::energy_test {

@@ -40,6 +40,7 @@
 
 #include "energy/energy_test_scenes.h"
 #include "energy/posed_scene.h"
+#include "energy/terms.h"
 #include "hotrack/gradient_check.h"
 
 namespace hotrack::energy_test {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "energy/energy_test_scenes.h"
+#include "energy/terms.h"
 #include "hotrack/gradient_check.h"
 
 namespace hotrack::energy_test {

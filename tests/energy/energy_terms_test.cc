@@ -17,8 +17,8 @@
 #include "energy/energy_test_scenes.h"
 #include "energy/posed_scene.h"
 #include "energy/reference_kernels.h"
+#include "energy/terms.h"
 #include "hotrack/gradient_check.h"
-
 #include "support/allocation_counter.h"
 
 namespace hotrack::energy_test {

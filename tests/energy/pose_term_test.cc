@@ -342,13 +342,17 @@ TEST(PoseTerm, ATermsMistakesAreErrorsNamingThem) {
     EXPECT_EQ(s.message(), term.lastStatus().message());
     EXPECT_EQ(value, -7) << m.name << ": nothing written on an error";
     for (double x : g) EXPECT_EQ(x, -7) << m.name;
-    // Through the base interface (the optimiser, checkGradient): NaN, which every caller
-    // rejects; never a silently wrong number.
+    // Through the base interface (the optimiser, checkGradient): the same error, since
+    // evaluate is EnergyTerm's own and reads lastStatus(); nothing written.
     EnergyTerm& base = term;
-    double via_base = 0;
-    std::array<double, kSceneNumParams> gb{};
-    ASSERT_TRUE(base.evaluate(in, scene().base, &via_base, gb.data()).ok()) << m.name;
-    EXPECT_TRUE(std::isnan(via_base) || std::isnan(gb[0])) << m.name;
+    double via_base = -7;
+    std::array<double, kSceneNumParams> gb;
+    gb.fill(-7);
+    const Status sb = base.evaluate(in, scene().base, &via_base, gb.data());
+    ASSERT_FALSE(sb.ok()) << m.name;
+    EXPECT_EQ(sb.message(), s.message()) << m.name;
+    EXPECT_EQ(via_base, -7) << m.name;
+    EXPECT_EQ(gb[0], -7) << m.name;
     auto report = checkGradient(term, in, scene().base);
     EXPECT_TRUE(!report.ok() || !report->passed) << m.name;
     auto optimizer = Optimizer::create();

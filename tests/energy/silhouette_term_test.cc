@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "energy/terms.h"
 #include "hotrack/energy.h"
 #include "hotrack/gradient_check.h"
 #include "tracker/silhouette.h"

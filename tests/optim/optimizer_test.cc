@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "energy/posed_scene.h"
+#include "energy/terms.h"
 #include "support/rendered_scene.h"
 
 namespace {
@@ -320,7 +321,7 @@ class FaultyEnergy final : public EnergyTerm {
   double accumulate(const internal::PosedScene& scene, double weight,
                     internal::SceneGradient* gradient) override {
     ++calls;
-    double e = inner_->accumulate(scene, weight, gradient);
+    double e = hotrack::internal::EnergyTermAccess::accumulate(*inner_, scene, weight, gradient);
     if (calls == nan_at) e = std::numeric_limits<double>::quiet_NaN();
     if (calls == break_inputs_after && weight_to_break) *weight_to_break = 2.0f;
     values.push_back(e);
