@@ -162,23 +162,24 @@ struct HOTRACK_EXPORT EnergyOptions {
   /// (§7: 30 cm).
   double semantic_cutoff_mm = 300.0;
   EnergyPrecision precision = EnergyPrecision::kFast;
-  /// β, the weight of E_a's model–model part Σ f_i f_j O_ij; [0, 1], default 1 (Eq. 5 as
-  /// written). The model's Gaussians are volumetric (σ ≈ 10 mm) and the data's are small ones
-  /// on the visible surface (σ ≈ 2–5 mm), so at β = 1 the model's self-repulsion is as strong
-  /// as its attraction to the data and the minimum sits 10–30 mm from the true pose; the
-  /// tracker uses a smaller β (TrackerOptions). β = 1/w_d is the same as giving every data
-  /// Gaussian the weight w_d instead of 1 (up to a constant factor).
-  double self_overlap_weight = 1.0;
-  /// β for the object's model–model part alone; [0, 1], or −1 (default) for
-  /// self_overlap_weight. The hand's articulation needs a stronger self-repulsion (its
+  /// β, the weight of E_a's model–model part Σ f_i f_j O_ij for the hand; [0, 1], default 0.7
+  /// (the paper's Eq. 5: 1; TrackerOptions::paper()). The model's Gaussians are volumetric
+  /// (σ ≈ 10 mm) and the data's are small ones on the visible surface (σ ≈ 2–5 mm), so at β = 1
+  /// the model's self-repulsion is as strong as its attraction to the data and the minimum sits
+  /// 10–30 mm from the true pose. β = 1/w_d is the same as giving every data Gaussian the
+  /// weight w_d instead of 1 (up to a constant factor). docs/defaults.md has the measurements.
+  double self_overlap_weight = 0.7;
+  /// β for the object's model–model part alone; [0, 1], or −1 for self_overlap_weight; default
+  /// 0.3 (the paper's: −1). The hand's articulation needs a stronger self-repulsion (its
   /// Gaussians crowd onto the data) than the rigid object, whose part is a constant per frame
   /// and only weighs it against the hand.
-  double object_self_overlap_weight = -1.0;
+  double object_self_overlap_weight = 0.3;
   /// Divide E_a by the data's self-overlap ∫M_d² (EnergyInputs::data_self_overlap, when > 0),
   /// making it dimensionless: 0 at a perfect fit, about 1 when model and data do not overlap.
   /// The paper's weights (w_p 0.1, …) are relative to an E_a whose scale it does not state;
-  /// in mm³ they make the priors vanish beside E_a (≈ 10⁵). Default false (Eq. 5 as written).
-  bool normalise_alignment = false;
+  /// in mm³ they make the priors vanish beside E_a (≈ 10⁵). Default true (the paper's Eq. 5 as
+  /// written: false).
+  bool normalise_alignment = true;
   /// τ of E_d's soft minimum over the hand Gaussians (EnergyTermKind::kCoverage), mm; (0, 100],
   /// default 2. Smaller follows the nearest Gaussian more sharply (and its jumps from one
   /// Gaussian to the next).
@@ -190,6 +191,8 @@ struct HOTRACK_EXPORT EnergyOptions {
   /// ok, or an error naming the field ("energy.semantic_cutoff_mm = 0: must be > 0, at most
   /// 1e5").
   Status validate() const;
+  /// Eq. 5 as written: β = 1 for hand and object, E_a not normalised; the rest as the defaults.
+  static EnergyOptions paper();
 };
 
 /// One energy term, or a weighted sum of terms. Not copyable (it owns scratch buffers).
@@ -258,12 +261,15 @@ HOTRACK_EXPORT Expected<std::unique_ptr<EnergyTerm>> makeEnergyTerm(
 /// inf, and the optimiser's steps into NaN).
 inline constexpr double kMaxEnergyWeight = 1e6;
 
-/// The weights of Eq. (3)–(4) and §6, the paper's values as defaults. Each must be finite and
-/// in [0, kMaxEnergyWeight] = [0, 10^6]; 0 leaves a term out.
+/// The weights of Eq. (3)–(4) and §6: the paper's values except w_s and the terms the paper has
+/// not (TrackerOptions::paper() has the paper's). Each must be finite and in
+/// [0, kMaxEnergyWeight] = [0, 10^6]; 0 leaves a term out.
 struct HOTRACK_EXPORT EnergyWeights {
   double limits = 0.1;       ///< w_p (rad⁻²-scaled); [0, 10^6], default 0.1
   double temporal = 0.1;     ///< w_t; [0, 10^6], default 0.1
-  double semantic = 3e-7;    ///< w_s; [0, 10^6], default 3·10⁻⁷
+  /// w_s; [0, 10^6], default 10⁻⁷ (the paper's 3·10⁻⁷ is relative to an E_a in mm³; E_a
+  /// normalised by ∫M_d², EnergyOptions::normalise_alignment, leaves it three times too strong).
+  double semantic = 1e-7;
   double contact = 5e-7;     ///< w_c; [0, 10^6], default 5·10⁻⁷
   double occlusion = 1.0;    ///< w_o; [0, 10^6], default 1.0
   /// w_f of the object's silhouette term (kSilhouette, not in the paper), mm⁻²; [0, 10^6],
@@ -273,11 +279,14 @@ struct HOTRACK_EXPORT EnergyWeights {
   /// [0, 10^6], default 0 (off) until measured (docs/accuracy.md).
   double hand_silhouette = 0.0;
   /// w_d of the data-coverage term (kCoverage, not in the paper), mm⁻²; [0, 10^6],
-  /// default 0 (off; the tracker's default is 0.015, trackerWeightDefaults).
-  double coverage = 0.0;
+  /// default 0.015.
+  double coverage = 0.015;
   /// ok, or an error naming the field ("weights.semantic = -1: must be finite and >= 0, at
   /// most 1e6").
   Status validate() const;
+  /// The paper's weights (§7): w_s = 3·10⁻⁷, and 0 for the terms the paper has not (E_f, E_fh,
+  /// E_d).
+  static EnergyWeights paper();
 };
 
 

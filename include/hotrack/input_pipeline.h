@@ -22,9 +22,8 @@ inline namespace HOTRACK_ABI_NAMESPACE {
 
 struct HOTRACK_EXPORT InputOptions {
   DepthRangeOptions depth;
-  /// The supporting plane's removal after the depth cut; on by default here (off in a bare
-  /// SupportPlaneOptions).
-  SupportPlaneOptions plane{true};
+  /// The supporting plane's removal after the depth cut; on by default.
+  SupportPlaneOptions plane;
   ObjectSegmentationOptions object;
   /// Finding the hand after the plane's removal (hotrack/hand_region.h); on by default (see
   /// HandRegionOptions::enabled).

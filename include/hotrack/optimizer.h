@@ -71,7 +71,9 @@ enum class ParameterScaling {
 HOTRACK_EXPORT const char* parameterScalingName(ParameterScaling scaling);
 
 struct HOTRACK_EXPORT OptimizerOptions {
-  OptimizerKind kind = OptimizerKind::kGradientDescent;
+  /// Default L-BFGS (the paper's: gradient descent, TrackerOptions::paper()): within the same
+  /// budget it comes within 2 mm of the true labels' error with the forests' (docs/defaults.md).
+  OptimizerKind kind = OptimizerKind::kLbfgs;
   /// Energy-and-gradient evaluations after the start's (see "Budget" above); 1 to 100000,
   /// default 10 (§6: 10 iterations per proposal).
   int iterations = 10;
@@ -118,6 +120,8 @@ struct HOTRACK_EXPORT OptimizerOptions {
 
   /// ok, or an error naming the field ("optimizer.iterations = 0: must be 1 to 100000").
   Status validate() const;
+  /// The paper's optimiser: gradient descent, the rest as the defaults.
+  static OptimizerOptions paper();
 };
 
 /// What one minimisation did.

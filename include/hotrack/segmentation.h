@@ -104,9 +104,9 @@ struct HOTRACK_EXPORT DepthRangeOptions {
 /// much lies behind it (a table hides what is below it; a palm held up to the camera has its
 /// forearm behind it and is too small anyway).
 struct HOTRACK_EXPORT SupportPlaneOptions {
-  /// Look for the plane; default false here (SegmentedFrame::compute without these options
-  /// never removes one); the tracker turns it on (TrackerOptions::support_plane).
-  bool enabled = false;
+  /// Look for the plane; default true. SegmentedFrame::compute without plane options (its
+  /// two-argument form) never removes one.
+  bool enabled = true;
   /// A pixel within this depth of the plane, along its ray, is on the plane; mm, 1 to 100,
   /// default 10 (sensor noise is 1–4 mm at 0.3–1 m; a finger resting on the table shows its top
   /// 12–20 mm above it).

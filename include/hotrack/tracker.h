@@ -69,38 +69,12 @@ struct HOTRACK_EXPORT InitOptions {
   Status validate() const;
 };
 
-/// The energy options the tracker starts from: EnergyOptions with E_a normalised by ∫M_d²
-/// and β = 0.7 for the hand's model–model part, 0.3 for the object's. All are departures from
-/// Eq. 5 as written, chosen by measurement (docs/defaults.md has the numbers).
-inline EnergyOptions trackerEnergyDefaults() {
-  EnergyOptions o;
-  o.self_overlap_weight = 0.7;
-  o.object_self_overlap_weight = 0.3;
-  o.normalise_alignment = true;
-  return o;
-}
-
-/// The energy weights the tracker starts from: EnergyWeights with w_s = 10⁻⁷ instead of the
-/// paper's 3·10⁻⁷ (the paper's weights are relative to an E_a in mm³; the tracker divides E_a
-/// by ∫M_d², trackerEnergyDefaults, which leaves E_s three times too strong against it), and
-/// w_d = 0.015 mm⁻² for the data-coverage term E_d (kCoverage, not in the paper).
-/// Chosen by measurement (docs/defaults.md).
-inline EnergyWeights trackerWeightDefaults() {
-  EnergyWeights w;
-  w.semantic = 1e-7;
-  w.coverage = 0.015;
-  return w;
-}
-
-/// The optimiser options the tracker starts from: L-BFGS (not the paper's gradient descent)
-/// with the same budget of 10 evaluations per proposal, chosen by measurement
-/// (docs/defaults.md). Set kind = kGradientDescent for the paper's (and weights.semantic =
-/// 3e-7, the best w_s for it).
-inline OptimizerOptions trackerOptimizerDefaults() {
-  OptimizerOptions o;
-  o.kind = OptimizerKind::kLbfgs;
-  return o;
-}
+/// Since 0.2.0 the option structs' own defaults are the tracker's (one default per field):
+/// these three return EnergyOptions{}, EnergyWeights{} and OptimizerOptions{}, and are kept
+/// for code written against 0.1. TrackerOptions::paper() gives the paper's values.
+inline EnergyOptions trackerEnergyDefaults() { return EnergyOptions(); }
+inline EnergyWeights trackerWeightDefaults() { return EnergyWeights(); }
+inline OptimizerOptions trackerOptimizerDefaults() { return OptimizerOptions(); }
 
 /// Which part classifier Tracker::create makes.
 enum class PartClassifierChoice { kForest, kNone };
@@ -121,15 +95,15 @@ struct HOTRACK_EXPORT TrackerOptions {
   double hand_scale = 1.0;
   InputOptions input;            ///< depth cut, table plane, object colours, quadtree
   VisibilityOptions visibility;  ///< the occlusion map of f_i and f̂_i (§5, §7)
-  /// w_p, w_t, w_s, w_c, w_o (§7), w_f, w_fh: trackerWeightDefaults() (w_s 10⁻⁷, the rest
+  /// w_p, w_t, w_s, w_c, w_o (§7), w_f, w_fh, w_d: EnergyWeights' defaults (w_s 10⁻⁷, the rest
   /// EnergyWeights' defaults).
-  EnergyWeights weights = trackerWeightDefaults();
-  /// r_max, precision, β, normalisation: trackerEnergyDefaults().
-  EnergyOptions energy = trackerEnergyDefaults();
+  EnergyWeights weights;
+  /// r_max, precision, β, normalisation: EnergyOptions' defaults.
+  EnergyOptions energy;
   TouchOptions touch;            ///< δ_R of the contact set (§7)
   /// Per proposal (and, with init's iteration counts, the initialisation's): default
   /// trackerOptimizerDefaults(), 10 L-BFGS evaluations.
-  OptimizerOptions optimizer = trackerOptimizerDefaults();
+  OptimizerOptions optimizer;
   InitOptions init;
   ProposalMode proposals = ProposalMode::kBoth;
   /// λ of Eq. (2): the label proposal wins when E_val(X1) < λ E_val(X0); >= 1 favours it;
@@ -183,6 +157,10 @@ struct HOTRACK_EXPORT TrackerOptions {
   /// The defaults for a recorded sequence: its camera, hand side and scale, its object (shape and
   /// size from sequence.yaml), and the object's colour range when sequence.yaml gives one.
   static TrackerOptions forSequence(const SequenceInfo& info);
+  /// The paper's method as written where the defaults depart from it (docs/defaults.md): E_a
+  /// of Eq. 5 as written (β = 1, not normalised), w_s = 3·10⁻⁷, no E_d and no E_f, gradient
+  /// descent, no quarter turns of the object. Everything else as the defaults; set camera.
+  static TrackerOptions paper();
   /// ok, or the first error, naming the option ("tracker.label_preference = 0: must be in
   /// [0.5, 2]", "optimizer.iterations = 0: …").
   Status validate() const;

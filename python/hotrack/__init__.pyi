@@ -418,8 +418,14 @@ class DepthSpreadMeasure:
     def value(self) -> int: ...
 
 class EnergyOptions:
-    """The options of the individual terms. The tracker's defaults: tracker_energy_defaults()."""
+    """The options of the individual terms. The defaults are the tracker's; paper() gives Eq. 5 as
+    written.
+    """
     def __init__(self) -> None:
+        ...
+    @staticmethod
+    def paper() -> EnergyOptions:
+        """Eq. 5 as written: beta = 1, E_a not normalised."""
         ...
     @property
     def semantic_cutoff_mm(self) -> float:
@@ -435,21 +441,21 @@ class EnergyOptions:
     def precision(self, value: EnergyPrecision) -> None: ...
     @property
     def self_overlap_weight(self) -> float:
-        """β, the weight of E_a's model–model part; [0, 1], default 1 (the tracker's: 0.7)."""
+        """β, the weight of E_a's model–model part; [0, 1], default 0.7 (the paper's: 1)."""
         ...
     @self_overlap_weight.setter
     def self_overlap_weight(self, value: float) -> None: ...
     @property
     def object_self_overlap_weight(self) -> float:
-        """β for the object's model–model part; [0, 1] or -1 (= self_overlap_weight); the
-        tracker's: 0.3.
+        """β for the object's model–model part; [0, 1] or -1 (= self_overlap_weight); default 0.3
+        (the paper's: -1).
         """
         ...
     @object_self_overlap_weight.setter
     def object_self_overlap_weight(self, value: float) -> None: ...
     @property
     def normalise_alignment(self) -> bool:
-        """Divide E_a by the data's self-overlap ∫M_d²; default False (the tracker's: True)."""
+        """Divide E_a by the data's self-overlap ∫M_d²; default True (the paper's: False)."""
         ...
     @normalise_alignment.setter
     def normalise_alignment(self, value: bool) -> None: ...
@@ -506,9 +512,13 @@ class EnergyPrecision:
 
 class EnergyWeights:
     """The weights of Eq. (3)–(4) and §6; each finite, in [0, 10^6]; 0 leaves a term out. The
-    tracker's defaults: tracker_weight_defaults().
+    defaults are the tracker's; paper() gives the paper's.
     """
     def __init__(self) -> None:
+        ...
+    @staticmethod
+    def paper() -> EnergyWeights:
+        """The paper's weights: w_s = 3e-7, 0 for E_f, E_fh and E_d."""
         ...
     @property
     def limits(self) -> float:
@@ -524,7 +534,7 @@ class EnergyWeights:
     def temporal(self, value: float) -> None: ...
     @property
     def semantic(self) -> float:
-        """w_s; default 3e-7 (the tracker's: 1e-7)."""
+        """w_s; default 1e-7 (the paper's: 3e-7)."""
         ...
     @semantic.setter
     def semantic(self, value: float) -> None: ...
@@ -554,7 +564,7 @@ class EnergyWeights:
     def hand_silhouette(self, value: float) -> None: ...
     @property
     def coverage(self) -> float:
-        """w_d of the data-coverage term, mm⁻²; default 0 (the tracker's: 0.015)."""
+        """w_d of the data-coverage term, mm⁻²; default 0.015 (not in the paper)."""
         ...
     @coverage.setter
     def coverage(self, value: float) -> None: ...
@@ -1825,14 +1835,18 @@ class OptimizerKind:
     def value(self) -> int: ...
 
 class OptimizerOptions:
-    """The pose optimiser. The tracker's defaults: tracker_optimizer_defaults() (L-BFGS, 10
-    evaluations).
+    """The pose optimiser; the defaults are the tracker's (L-BFGS, 10 evaluations), paper() the
+    paper's (gradient descent).
     """
     def __init__(self) -> None:
         ...
+    @staticmethod
+    def paper() -> OptimizerOptions:
+        """The paper's optimiser: gradient descent."""
+        ...
     @property
     def kind(self) -> OptimizerKind:
-        """GRADIENT_DESCENT (the class default) or LBFGS (the tracker's)."""
+        """LBFGS (default) or GRADIENT_DESCENT (the paper's)."""
         ...
     @kind.setter
     def kind(self, value: OptimizerKind) -> None: ...
@@ -3298,13 +3312,13 @@ class TrackerOptions:
     def visibility(self, value: VisibilityOptions) -> None: ...
     @property
     def weights(self) -> EnergyWeights:
-        """EnergyWeights; default tracker_weight_defaults()."""
+        """EnergyWeights; default EnergyWeights()."""
         ...
     @weights.setter
     def weights(self, value: EnergyWeights) -> None: ...
     @property
     def energy(self) -> EnergyOptions:
-        """EnergyOptions; default tracker_energy_defaults()."""
+        """EnergyOptions; default EnergyOptions()."""
         ...
     @energy.setter
     def energy(self, value: EnergyOptions) -> None: ...
@@ -3412,6 +3426,12 @@ class TrackerOptions:
         ...
     @hand_scale_min_confidence.setter
     def hand_scale_min_confidence(self, value: float) -> None: ...
+    @staticmethod
+    def paper() -> TrackerOptions:
+        """The paper's method as written where the defaults depart from it: E_a of Eq. 5 as
+        written, w_s = 3e-7, no E_d or E_f, gradient descent, no quarter turns.
+        """
+        ...
     @staticmethod
     def for_sequence(info: SequenceInfo) -> TrackerOptions:
         """The defaults for a recorded sequence (SequenceInfo): its camera, hand side and scale,
@@ -3827,17 +3847,15 @@ def tracked_table_columns(layout: TrackedTableLayout) -> List[str]:
     ...
 
 def tracker_energy_defaults() -> EnergyOptions:
-    """EnergyOptions with E_a normalised by ∫M_d² and β = 0.7 (hand), 0.3 (object): the tracker's
-    defaults.
-    """
+    """EnergyOptions(): since 0.2 the class defaults are the tracker's."""
     ...
 
 def tracker_optimizer_defaults() -> OptimizerOptions:
-    """OptimizerOptions with L-BFGS and 10 evaluations: the tracker's defaults."""
+    """OptimizerOptions(): since 0.2 the class defaults are the tracker's."""
     ...
 
 def tracker_weight_defaults() -> EnergyWeights:
-    """EnergyWeights with w_s = 1e-7 and w_d = 0.015: the tracker's defaults."""
+    """EnergyWeights(): since 0.2 the class defaults are the tracker's."""
     ...
 
 def training_extra_columns() -> List[str]:

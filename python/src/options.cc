@@ -224,34 +224,36 @@ void bindOptions(py::module_& m) {
     using T = hotrack::EnergyWeights;
     py::class_<T> c(m, "EnergyWeights",
                     "The weights of Eq. (3)–(4) and §6; each finite, in [0, 10^6]; 0 leaves a "
-                    "term out. The tracker's defaults: tracker_weight_defaults().");
+                    "term out. The defaults are the tracker's; paper() gives the paper's.");
     c.def(py::init<>())
+        .def_static("paper", &T::paper, "The paper's weights: w_s = 3e-7, 0 for E_f, E_fh and E_d.")
         .RW(limits, "w_p; default 0.1.")
         .RW(temporal, "w_t; default 0.1.")
-        .RW(semantic, "w_s; default 3e-7 (the tracker's: 1e-7).")
+        .RW(semantic, "w_s; default 1e-7 (the paper's: 3e-7).")
         .RW(contact, "w_c; default 5e-7.")
         .RW(occlusion, "w_o; default 1.0.")
         .RW(silhouette, "w_f of the object's silhouette term, mm⁻²; default 0.002.")
         .RW(hand_silhouette, "w_fh of the hand's silhouette term, mm⁻²; default 0 (off).")
-        .RW(coverage, "w_d of the data-coverage term, mm⁻²; default 0 (the tracker's: 0.015).")
+        .RW(coverage, "w_d of the data-coverage term, mm⁻²; default 0.015 (not in the paper).")
         .def("validate", [](const T& t) { check(t.validate()); });
     addCopy(c);
   }
   {
     using T = hotrack::EnergyOptions;
     py::class_<T> c(m, "EnergyOptions",
-                    "The options of the individual terms. The tracker's defaults: "
-                    "tracker_energy_defaults().");
+                    "The options of the individual terms. The defaults are the tracker's; "
+                    "paper() gives Eq. 5 as written.");
     c.def(py::init<>())
+        .def_static("paper", &T::paper, "Eq. 5 as written: beta = 1, E_a not normalised.")
         .RW(semantic_cutoff_mm, "r_max of E_s (Eq. 7); mm, (0, 10^5], default 300.")
         .RW(precision, "FAST (SIMD, default) or REFERENCE (double loops).")
         .RW(self_overlap_weight,
-            "β, the weight of E_a's model–model part; [0, 1], default 1 (the tracker's: 0.7).")
+            "β, the weight of E_a's model–model part; [0, 1], default 0.7 (the paper's: 1).")
         .RW(object_self_overlap_weight,
-            "β for the object's model–model part; [0, 1] or -1 (= self_overlap_weight); the "
-            "tracker's: 0.3.")
+            "β for the object's model–model part; [0, 1] or -1 (= self_overlap_weight); "
+            "default 0.3 (the paper's: -1).")
         .RW(normalise_alignment,
-            "Divide E_a by the data's self-overlap ∫M_d²; default False (the tracker's: True).")
+            "Divide E_a by the data's self-overlap ∫M_d²; default True (the paper's: False).")
         .RW(coverage_softness_mm, "τ of E_d's soft minimum; mm, (0, 100], default 2.")
         .RW(coverage_outlier_mm, "c of E_d's Geman–McClure loss; mm, (0, 1000], default 15.")
         .def("validate", [](const T& t) { check(t.validate()); });
@@ -269,10 +271,11 @@ void bindOptions(py::module_& m) {
   {
     using T = hotrack::OptimizerOptions;
     py::class_<T> c(m, "OptimizerOptions",
-                    "The pose optimiser. The tracker's defaults: tracker_optimizer_defaults() "
-                    "(L-BFGS, 10 evaluations).");
+                    "The pose optimiser; the defaults are the tracker's (L-BFGS, 10 evaluations), "
+                    "paper() the paper's (gradient descent).");
     c.def(py::init<>())
-        .RW(kind, "GRADIENT_DESCENT (the class default) or LBFGS (the tracker's).")
+        .def_static("paper", &T::paper, "The paper's optimiser: gradient descent.")
+        .RW(kind, "LBFGS (default) or GRADIENT_DESCENT (the paper's).")
         .RW(iterations, "Energy-and-gradient evaluations; 1 to 100000, default 10.")
         .RW(initial_step_mm, "First step length, mm of point motion; default 4.")
         .RW(grow_factor, "Step growth after a success; [1, 10], default 1.5.")
@@ -290,12 +293,11 @@ void bindOptions(py::module_& m) {
     addCopy(c);
   }
   m.def("tracker_energy_defaults", &hotrack::trackerEnergyDefaults,
-        "EnergyOptions with E_a normalised by ∫M_d² and β = 0.7 (hand), 0.3 (object): the "
-        "tracker's defaults.");
+        "EnergyOptions(): since 0.2 the class defaults are the tracker's.");
   m.def("tracker_weight_defaults", &hotrack::trackerWeightDefaults,
-        "EnergyWeights with w_s = 1e-7 and w_d = 0.015: the tracker's defaults.");
+        "EnergyWeights(): since 0.2 the class defaults are the tracker's.");
   m.def("tracker_optimizer_defaults", &hotrack::trackerOptimizerDefaults,
-        "OptimizerOptions with L-BFGS and 10 evaluations: the tracker's defaults.");
+        "OptimizerOptions(): since 0.2 the class defaults are the tracker's.");
 
   // ---- classifiers' options ----
   {
@@ -357,8 +359,8 @@ void bindOptions(py::module_& m) {
         .RW(hand_scale, "Its scale; [0.3, 3], default 1.")
         .RW(input, "InputOptions: depth cut, table plane, object colours, quadtree.")
         .RW(visibility, "VisibilityOptions: the occlusion map of f_i and f̂_i.")
-        .RW(weights, "EnergyWeights; default tracker_weight_defaults().")
-        .RW(energy, "EnergyOptions; default tracker_energy_defaults().")
+        .RW(weights, "EnergyWeights; default EnergyWeights().")
+        .RW(energy, "EnergyOptions; default EnergyOptions().")
         .RW(touch, "TouchOptions: δ_R of the contact set.")
         .RW(optimizer, "OptimizerOptions per proposal; default tracker_optimizer_defaults().")
         .RW(init, "InitOptions: the automatic initialisation.")
@@ -382,6 +384,10 @@ void bindOptions(py::module_& m) {
         .RW(estimate_hand_scale, "Estimate the hand's size from the data; default False.")
         .RW(hand_scale_step, "The most a frame moves the estimate, relative; (0, 0.2], 0.05.")
         .RW(hand_scale_min_confidence, "Least confidence of a measured frame; [0, 1], 0.5.")
+        .def_static("paper", &T::paper,
+                    "The paper's method as written where the defaults depart from it: E_a of "
+                    "Eq. 5 as written, w_s = 3e-7, no E_d or E_f, gradient descent, no quarter "
+                    "turns.")
         .def_static("for_sequence", &T::forSequence, py::arg("info"),
                     "The defaults for a recorded sequence (SequenceInfo): its camera, hand side "
                     "and scale, its object, and the object's colour range when given; "

@@ -132,7 +132,9 @@ hotrack::Status applyFlags(const TrackCliOptions& o, hotrack::TrackerOptions* op
     options->energy.normalise_alignment = false;
     options->energy.self_overlap_weight = 1.0;
     options->energy.object_self_overlap_weight = -1.0;  // β = 1 for the object too
-    options->weights = hotrack::EnergyWeights{};        // the paper's weights, no E_d
+    // The paper's weights (no E_d), keeping E_f as --raw-alignment always has.
+    options->weights = hotrack::TrackerOptions::paper().weights;
+    options->weights.silhouette = hotrack::EnergyWeights().silhouette;
   }
   for (const std::string& w : o.weights) {
     const auto eq = w.find('=');

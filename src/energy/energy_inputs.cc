@@ -123,6 +123,23 @@ double dataSelfOverlap(const DataMixture* hand_data, const DataMixture* object_d
   return total;
 }
 
+EnergyOptions EnergyOptions::paper() {
+  EnergyOptions o;
+  o.self_overlap_weight = 1.0;
+  o.object_self_overlap_weight = -1.0;
+  o.normalise_alignment = false;
+  return o;
+}
+
+EnergyWeights EnergyWeights::paper() {
+  EnergyWeights w;
+  w.semantic = 3e-7;
+  w.silhouette = 0.0;
+  w.hand_silhouette = 0.0;
+  w.coverage = 0.0;
+  return w;
+}
+
 Status EnergyOptions::validate() const {
   if (!(std::isfinite(semantic_cutoff_mm) && semantic_cutoff_mm > 0 &&
         semantic_cutoff_mm <= 1e5)) {

@@ -31,6 +31,12 @@ const char* parameterScalingName(ParameterScaling scaling) {
   return "unknown";
 }
 
+OptimizerOptions OptimizerOptions::paper() {
+  OptimizerOptions o;
+  o.kind = OptimizerKind::kGradientDescent;
+  return o;
+}
+
 Status OptimizerOptions::validate() const {
   if (kind != OptimizerKind::kGradientDescent && kind != OptimizerKind::kLbfgs) {
     return invalidArgument("optimizer.kind = " + std::to_string(static_cast<int>(kind)) +

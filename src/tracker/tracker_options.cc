@@ -32,6 +32,15 @@ TrackerOptions TrackerOptions::forSequence(const SequenceInfo& info) {
   return o;
 }
 
+TrackerOptions TrackerOptions::paper() {
+  TrackerOptions o;
+  o.energy = EnergyOptions::paper();
+  o.weights = EnergyWeights::paper();
+  o.optimizer = OptimizerOptions::paper();
+  o.object_turns = false;
+  return o;
+}
+
 Status InitOptions::validate() const {
   HOTRACK_RETURN_IF_ERROR(checkIntRange("init.hypotheses", hypotheses, 1, 64));
   HOTRACK_RETURN_IF_ERROR(checkIntRange("init.iterations", iterations, 1, 1000));

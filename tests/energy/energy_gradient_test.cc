@@ -103,7 +103,7 @@ const char* const kTermNames[] = {"alignment", "semantic", "joint_limits", "temp
                                   "label",     "val"};
 
 std::unique_ptr<EnergyTerm> makeTerm(const std::string& name, EnergyPrecision precision) {
-  EnergyOptions options;
+  EnergyOptions options = EnergyOptions::paper();  // as the double references compute it
   options.precision = precision;
   if (name == "alignment") return std::make_unique<AlignmentTerm>(options);
   if (name == "semantic") return std::make_unique<SemanticTerm>(options);

@@ -344,15 +344,16 @@ TEST(CombinedEnergyCreate, RejectsBadWeightsAndLeavesOutZeroWeights) {
     const char* terms;
   };
   for (const Expect& x :
-       {Expect{EnergyKind::kAlign, "align", "alignment joint_limits temporal contact occlusion silhouette "},
-        Expect{EnergyKind::kLabel, "label", "alignment semantic joint_limits silhouette "},
+       {Expect{EnergyKind::kAlign, "align",
+               "alignment joint_limits temporal contact occlusion coverage silhouette "},
+        Expect{EnergyKind::kLabel, "label", "alignment semantic joint_limits coverage silhouette "},
         Expect{EnergyKind::kVal, "val", "alignment joint_limits "}}) {
     e = CombinedEnergy::create(x.kind);
     ASSERT_TRUE(e.ok());
     EXPECT_STREQ((*e)->name(), x.name);
     EXPECT_EQ(names(**e), x.terms);
   }
-  // The paper's weights.
+  // The default weights (the paper's for these terms).
   e = CombinedEnergy::create(EnergyKind::kAlign);
   ASSERT_TRUE(e.ok());
   EXPECT_EQ((*e)->termWeight(0), 1.0);
@@ -363,6 +364,7 @@ TEST(CombinedEnergyCreate, RejectsBadWeightsAndLeavesOutZeroWeights) {
   zero.contact = 0;
   zero.temporal = 0;
   zero.silhouette = 0;
+  zero.coverage = 0;
   e = CombinedEnergy::create(EnergyKind::kAlign, zero);
   ASSERT_TRUE(e.ok());
   EXPECT_EQ((*e)->termCount(), 3);
@@ -371,6 +373,7 @@ TEST(CombinedEnergyCreate, RejectsBadWeightsAndLeavesOutZeroWeights) {
   zero.semantic = 0;
   zero.limits = 0;
   zero.silhouette = 0;
+  zero.coverage = 0;
   e = CombinedEnergy::create(EnergyKind::kLabel, zero);
   ASSERT_TRUE(e.ok());
   EXPECT_EQ((*e)->termCount(), 1);

@@ -36,8 +36,9 @@ bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
+// Eq. 5 as written (the closed forms below are the paper's).
 EnergyOptions withPrecision(EnergyPrecision p) {
-  EnergyOptions o;
+  EnergyOptions o = EnergyOptions::paper();
   o.precision = p;
   return o;
 }

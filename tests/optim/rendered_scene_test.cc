@@ -43,7 +43,8 @@ class RenderedScene : public ::testing::Test {
     const RenderedOptimScene& s = *scene_;
     Run r;
     r.start = r.pose = internal::perturbedStart(s.truth, seed);
-    auto energy = CombinedEnergy::create(energy_kind);
+    auto energy =
+        CombinedEnergy::create(energy_kind, EnergyWeights::paper(), EnergyOptions::paper());
     EXPECT_TRUE(energy.ok());
     auto opt = Optimizer::create(options);
     EXPECT_TRUE(opt.ok()) << opt.status().toString();
@@ -118,7 +119,8 @@ TEST_F(RenderedScene, HundredIterationsBringThePoseNearTheTruth) {
   {
     const RenderedOptimScene& s = *scene_;
     from_truth.pose = s.truth;
-    auto energy = CombinedEnergy::create(EnergyKind::kAlign);
+    auto energy =
+        CombinedEnergy::create(EnergyKind::kAlign, EnergyWeights::paper(), EnergyOptions::paper());
     auto opt = Optimizer::create(options(OptimizerKind::kLbfgs, 500));
     ASSERT_TRUE(
         (*opt)->minimize(**energy, s.inputs(s.truth), &from_truth.pose, &from_truth.report).ok());
@@ -200,7 +202,8 @@ TEST_F(RenderedScene, WithoutAnObjectTheObjectPoseStaysPut) {
   inputs.object_model = nullptr;
   inputs.object_data = nullptr;
   inputs.object_visibility = nullptr;
-  auto energy = CombinedEnergy::create(EnergyKind::kAlign);
+  auto energy =
+      CombinedEnergy::create(EnergyKind::kAlign, EnergyWeights::paper(), EnergyOptions::paper());
   for (OptimizerKind kind : {OptimizerKind::kGradientDescent, OptimizerKind::kLbfgs}) {
     auto opt = Optimizer::create(options(kind, 10));
     ScenePose pose = start;

@@ -98,7 +98,7 @@ TEST(SupportPlane, WithoutATableTheHandIsKept) {
       r.images_with_plane, 100.0 * r.hand_removed / r.hand, 100.0 * r.arm_removed / r.arm);
 }
 
-TEST(SupportPlane, OffByDefaultAndTheSameFrameGivesTheSamePlane) {
+TEST(SupportPlane, OffWhenDisabledAndTheSameFrameGivesTheSamePlane) {
   TrainingSetOptions options;
   options.count = 4;
   options.table_probability = 1.0;
@@ -108,7 +108,9 @@ TEST(SupportPlane, OffByDefaultAndTheSameFrameGivesTheSamePlane) {
   ASSERT_TRUE(generator->generate(1, &image).ok());
   SegmentedFrame a, b;
   ASSERT_TRUE(a.compute(image.frame.view(), {}, {}).ok());
-  ASSERT_TRUE(b.compute(image.frame.view(), {}, {}, SupportPlaneOptions()).ok());
+  SupportPlaneOptions off;
+  off.enabled = false;
+  ASSERT_TRUE(b.compute(image.frame.view(), {}, {}, off).ok());
   EXPECT_EQ(b.planePixelCount(), 0);
   EXPECT_EQ(a.handPixelCount(), b.handPixelCount());
   SupportPlaneOptions on;
