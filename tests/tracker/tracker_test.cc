@@ -671,3 +671,38 @@ TEST(TrackResultDefaults, PointsStartAtTheOrigin) {
   }
 }
 }  // namespace
+
+// One default per field: the tracker's options hold the parts' own defaults, and paper() the
+// paper's method as written (docs/api.md's table).
+TEST(TrackerOptionsDefaults, OneDefaultPerFieldAndThePapersPreset) {
+  const TrackerOptions defaults;
+  EXPECT_EQ(defaults.weights.semantic, EnergyWeights().semantic);
+  EXPECT_EQ(defaults.weights.coverage, EnergyWeights().coverage);
+  EXPECT_EQ(defaults.energy.self_overlap_weight, EnergyOptions().self_overlap_weight);
+  EXPECT_EQ(defaults.energy.normalise_alignment, EnergyOptions().normalise_alignment);
+  EXPECT_EQ(defaults.optimizer.kind, OptimizerOptions().kind);
+  EXPECT_EQ(defaults.input.plane.enabled, SupportPlaneOptions().enabled);
+  EXPECT_EQ(defaults.weights.semantic, 1e-7);
+  EXPECT_EQ(defaults.optimizer.kind, OptimizerKind::kLbfgs);
+
+  TrackerOptions paper = TrackerOptions::paper();
+  EXPECT_EQ(paper.weights.semantic, 3e-7);
+  EXPECT_EQ(paper.weights.coverage, 0.0);
+  EXPECT_EQ(paper.weights.silhouette, 0.0);
+  EXPECT_EQ(paper.weights.limits, defaults.weights.limits);
+  EXPECT_EQ(paper.energy.self_overlap_weight, 1.0);
+  EXPECT_EQ(paper.energy.object_self_overlap_weight, -1.0);
+  EXPECT_FALSE(paper.energy.normalise_alignment);
+  EXPECT_EQ(paper.optimizer.kind, OptimizerKind::kGradientDescent);
+  EXPECT_EQ(paper.optimizer.iterations, 10);
+  EXPECT_FALSE(paper.object_turns);
+  paper.camera = defaults.camera;
+  paper.camera.width = 320;
+  paper.camera.height = 240;
+  paper.camera.fx = paper.camera.fy = 300;
+  paper.camera.cx = 160;
+  paper.camera.cy = 120;
+  EXPECT_TRUE(paper.validate().ok()) << paper.validate().toString();
+  auto tracker = Tracker::create(paper);
+  EXPECT_TRUE(tracker.ok()) << tracker.status().toString();
+}
