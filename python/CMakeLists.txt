@@ -38,7 +38,7 @@ if(NOT DEFINED HOTRACK_PYTHON_INSTALL_DIR)
       "Where cmake --install puts the Python package hotrack, relative to the prefix")
 endif()
 # The installed module finds the installed libhotrack.so from where it lies; a copy of
-# libhotrack.so.<major> put next to it (the wheel, python/build_backend/hotrack_build.py) is
+# the SONAME link of libhotrack.so put next to it (the wheel, python/build_backend/hotrack_build.py) is
 # found too.
 file(RELATIVE_PATH _hotrack_python_to_lib
      /${HOTRACK_PYTHON_INSTALL_DIR}/hotrack /${CMAKE_INSTALL_LIBDIR})

@@ -42,9 +42,16 @@ endif()
 
 add_library(hotrack SHARED $<TARGET_OBJECTS:hotrack_objects>)
 add_library(hotrack::hotrack ALIAS hotrack)
+# The SONAME carries the ABI version (docs/api.md, "Version"): the major version from 1.0 on,
+# MAJOR.MINOR before it, when every minor version may break the ABI (libhotrack.so.0.2).
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+  set(HOTRACK_SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+else()
+  set(HOTRACK_SOVERSION ${PROJECT_VERSION_MAJOR})
+endif()
 set_target_properties(hotrack PROPERTIES
   VERSION ${PROJECT_VERSION}
-  SOVERSION ${PROJECT_VERSION_MAJOR}
+  SOVERSION ${HOTRACK_SOVERSION}
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON
   EXPORT_NAME hotrack
@@ -114,7 +121,7 @@ string(REGEX REPLACE "/$" "" HOTRACK_PC_TO_PREFIX "${HOTRACK_PC_TO_PREFIX}")
 configure_file(${PROJECT_SOURCE_DIR}/cmake/hotrack.pc.in ${PROJECT_BINARY_DIR}/hotrack.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/hotrack.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 # The licence and the user's documentation.
-install(FILES ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/README.md
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/CHANGELOG.md
   DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs
   FILES_MATCHING PATTERN "*.md" PATTERN "*.png")

@@ -7,7 +7,7 @@ the standard library only: it runs the project's CMake build (the library and th
 nothing else), stages `cmake --install --component python`, and zips the wheel itself.
 
 The wheel holds hotrack/ (the pure-Python files, the extension _hotrack with RPATH $ORIGIN
-first), a copy of libhotrack.so.<major> beside the extension, the shipped forests in
+first), a copy of the shared library (its SONAME, libhotrack.so.0.2) beside the extension, the shipped forests in
 hotrack/forest (which hotrack/__init__.py hands to the library through HOTRACK_FOREST_DIR), and
 the licence. It is built for this interpreter and the Debian libraries it links (OpenCV,
 Highway): a linux_<arch> wheel, not a portable manylinux one.
@@ -197,10 +197,10 @@ def _wheel_files(build_dir, stage):
     files = [(f"hotrack/{n}", os.path.join(package, n)) for n in sorted(os.listdir(package))]
     # The shared library, found through the module's $ORIGIN RPATH.
     lib_dir = os.path.join(build_dir, "lib")
-    libs = [n for n in os.listdir(lib_dir) if re.fullmatch(r"libhotrack\.so\.\d+", n)] \
+    libs = [n for n in os.listdir(lib_dir) if _is_soname(lib_dir, n)] \
         if os.path.isdir(lib_dir) else []
     if len(libs) != 1:
-        raise RuntimeError(f"hotrack_build: expected one libhotrack.so.<major> in {lib_dir}, "
+        raise RuntimeError(f"hotrack_build: expected one libhotrack SONAME link in {lib_dir}, "
                            f"found {libs}")
     files.append((f"hotrack/{libs[0]}", os.path.realpath(os.path.join(lib_dir, libs[0]))))
     # The trained forests, the tracker's default part classifier.
@@ -210,6 +210,16 @@ def _wheel_files(build_dir, stage):
             if name.endswith((".htf", ".md")):
                 files.append((f"hotrack/forest/{name}", os.path.join(forest, name)))
     return files
+
+
+def _is_soname(lib_dir, name):
+    """libhotrack.so.<ABI>: the symlink named as the SONAME (libhotrack.so.0.2 before 1.0,
+    libhotrack.so.<major> after) of the library libhotrack.so points at now, not the fully
+    versioned file, the development link, or a link an older build left."""
+    path = os.path.join(lib_dir, name)
+    current = os.path.realpath(os.path.join(lib_dir, "libhotrack.so"))
+    return (re.fullmatch(r"libhotrack\.so\.\d+(\.\d+)?", name) is not None
+            and os.path.islink(path) and os.path.realpath(path) == current)
 
 
 def _record_line(arcname, data):

@@ -21,9 +21,12 @@ TEST(Version, StringMatchesTheNumbers) {
   EXPECT_EQ(hotrack::versionString(), expected);
 }
 
-TEST(Version, AbiNamespaceIsNamedAfterTheMajorVersion) {
-  EXPECT_EQ(std::string(HOTRACK_TEST_STR(HOTRACK_ABI_NAMESPACE)),
-            "v" + std::to_string(HOTRACK_VERSION_MAJOR));
+// docs/api.md, "Version": the ABI version is MAJOR from 1.0 on, 0_MINOR before.
+TEST(Version, AbiNamespaceIsNamedAfterTheAbiVersion) {
+  const std::string abi = HOTRACK_VERSION_MAJOR == 0
+                              ? "v0_" + std::to_string(HOTRACK_VERSION_MINOR)
+                              : "v" + std::to_string(HOTRACK_VERSION_MAJOR);
+  EXPECT_EQ(std::string(HOTRACK_TEST_STR(HOTRACK_ABI_NAMESPACE)), abi);
 }
 
 }  // namespace
