@@ -268,7 +268,7 @@ void setStageCounters(benchmark::State& state, const std::vector<StageTimes>& ti
   const std::pair<const char*, double StageTimes::*> stages[] = {
       {"segment_ms", &StageTimes::segment},   {"classify_ms", &StageTimes::classify},
       {"mixture_ms", &StageTimes::mixture},   {"visibility_ms", &StageTimes::visibility},
-      {"optimise_ms", &StageTimes::optimise}, {"total_ms", &StageTimes::total}};
+      {"optimise_ms", &StageTimes::optimize}, {"total_ms", &StageTimes::total}};
   for (const auto& [name, member] : stages) {
     std::vector<double> v;
     v.reserve(times.size());
@@ -354,9 +354,9 @@ void BM_TrackInit(benchmark::State& state, BenchmarkSequence kind) {
     state.ResumeTiming();
     status = (*tracker)->track(data.frames[i].view(), &result);
     if (!status.ok()) break;
-    init_ms.push_back(result.ms.initialise);
+    init_ms.push_back(result.ms.initialize);
     total_ms.push_back(result.ms.total);
-    if (result.status == TrackStatus::kInitialised) {
+    if (result.status == TrackStatus::kInitialized) {
       ++initialised;
       estimates.push_back(estimateRow(result, std::int64_t(i)));
     }

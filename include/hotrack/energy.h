@@ -179,7 +179,7 @@ struct HOTRACK_EXPORT EnergyOptions {
   /// The paper's weights (w_p 0.1, …) are relative to an E_a whose scale it does not state;
   /// in mm³ they make the priors vanish beside E_a (≈ 10⁵). Default true (the paper's Eq. 5 as
   /// written: false).
-  bool normalise_alignment = true;
+  bool normalize_alignment = true;
   /// τ of E_d's soft minimum over the hand Gaussians (EnergyTermKind::kCoverage), mm; (0, 100],
   /// default 2. Smaller follows the nearest Gaussian more sharply (and its jumps from one
   /// Gaussian to the next).
@@ -268,7 +268,7 @@ struct HOTRACK_EXPORT EnergyWeights {
   double limits = 0.1;       ///< w_p (rad⁻²-scaled); [0, 10^6], default 0.1
   double temporal = 0.1;     ///< w_t; [0, 10^6], default 0.1
   /// w_s; [0, 10^6], default 10⁻⁷ (the paper's 3·10⁻⁷ is relative to an E_a in mm³; E_a
-  /// normalised by ∫M_d², EnergyOptions::normalise_alignment, leaves it three times too strong).
+  /// normalised by ∫M_d², EnergyOptions::normalize_alignment, leaves it three times too strong).
   double semantic = 1e-7;
   double contact = 5e-7;     ///< w_c; [0, 10^6], default 5·10⁻⁷
   double occlusion = 1.0;    ///< w_o; [0, 10^6], default 1.0

@@ -169,7 +169,7 @@ struct HOTRACK_EXPORT TrackerOptions {
 /// What happened to a frame.
 enum class TrackStatus {
   kTracked,      ///< optimised from the last pose
-  kInitialised,  ///< the tracker (re)started on this frame from the frame alone
+  kInitialized,  ///< the tracker (re)started on this frame from the frame alone
   kNoHand,       ///< no hand in view (too few hand data Gaussians); the pose is the last one
   kLost,         ///< tracked, but poorly explained for lost_frames frames: re-initialises next
 };
@@ -198,8 +198,8 @@ struct StageTimes {
   double classify = 0;    ///< the part classifier (0 without one)
   double mixture = 0;     ///< the quadtree data mixtures
   double visibility = 0;  ///< occlusion map, contacts, the data's self-overlap
-  double optimise = 0;    ///< both proposals (in parallel) and the selection
-  double initialise = 0;  ///< automatic initialisation (0 on tracked frames)
+  double optimize = 0;    ///< both proposals (in parallel) and the selection
+  double initialize = 0;  ///< automatic initialisation (0 on tracked frames)
   double total = 0;       ///< the whole track() call
 };
 
@@ -265,7 +265,7 @@ struct EnergyTermPlacement {
   /// The automatic initialisation's energies too (its E_label search and E_val ranking); default
   /// false: there the previous poses are the candidate itself, and a term that needs history
   /// (X_{t−1}) would mislead the search.
-  bool initialise = false;
+  bool initialize = false;
 };
 
 /// The tracker. Not copyable; one per camera stream; track() from one thread at a time.

@@ -454,11 +454,11 @@ class EnergyOptions:
     @object_self_overlap_weight.setter
     def object_self_overlap_weight(self, value: float) -> None: ...
     @property
-    def normalise_alignment(self) -> bool:
+    def normalize_alignment(self) -> bool:
         """Divide E_a by the data's self-overlap ∫M_d²; default True (the paper's: False)."""
         ...
-    @normalise_alignment.setter
-    def normalise_alignment(self, value: bool) -> None: ...
+    @normalize_alignment.setter
+    def normalize_alignment(self, value: bool) -> None: ...
     @property
     def coverage_softness_mm(self) -> float:
         """τ of E_d's soft minimum; mm, (0, 100], default 2."""
@@ -2814,11 +2814,11 @@ class StageTimes:
         """Occlusion map, contacts, self-overlap."""
         ...
     @property
-    def optimise(self) -> float:
+    def optimize(self) -> float:
         """Both proposals and the selection."""
         ...
     @property
-    def initialise(self) -> float:
+    def initialize(self) -> float:
         """Automatic initialisation (0 when tracked)."""
         ...
     @property
@@ -2982,7 +2982,7 @@ class TrackResult:
         ...
     @property
     def tracked(self) -> bool:
-        """True when the frame has a pose (TRACKED, INITIALISED or LOST), as `hotrack track` counts
+        """True when the frame has a pose (TRACKED, INITIALIZED or LOST), as `hotrack track` counts
         it.
         """
         ...
@@ -3061,13 +3061,13 @@ class TrackResult:
         ...
 
 class TrackStatus:
-    """What happened to a frame.  Members:    TRACKED : optimised from the last pose    INITIALISED
+    """What happened to a frame.  Members:    TRACKED : optimised from the last pose    INITIALIZED
     : the tracker (re)started on this frame from the frame alone    NO_HAND : no hand in view;
     the pose is the last one    LOST : tracked, but poorly explained for lost_frames frames:
     re-initialises next
     """
     TRACKED: ClassVar[TrackStatus]
-    INITIALISED: ClassVar[TrackStatus]
+    INITIALIZED: ClassVar[TrackStatus]
     NO_HAND: ClassVar[TrackStatus]
     LOST: ClassVar[TrackStatus]
     __members__: ClassVar[Dict[str, Any]]

@@ -252,7 +252,7 @@ void bindOptions(py::module_& m) {
         .RW(object_self_overlap_weight,
             "β for the object's model–model part; [0, 1] or -1 (= self_overlap_weight); "
             "default 0.3 (the paper's: -1).")
-        .RW(normalise_alignment,
+        .RW(normalize_alignment,
             "Divide E_a by the data's self-overlap ∫M_d²; default True (the paper's: False).")
         .RW(coverage_softness_mm, "τ of E_d's soft minimum; mm, (0, 100], default 2.")
         .RW(coverage_outlier_mm, "c of E_d's Geman–McClure loss; mm, (0, 1000], default 15.")

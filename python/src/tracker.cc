@@ -60,7 +60,7 @@ struct PyTableWriter {
 void bindTracker(py::module_& m) {
   checkedEnum(py::enum_<hotrack::TrackStatus>(m, "TrackStatus", "What happened to a frame.")
       .value("TRACKED", hotrack::TrackStatus::kTracked, "optimised from the last pose")
-      .value("INITIALISED", hotrack::TrackStatus::kInitialised,
+      .value("INITIALIZED", hotrack::TrackStatus::kInitialized,
              "the tracker (re)started on this frame from the frame alone")
       .value("NO_HAND", hotrack::TrackStatus::kNoHand,
              "no hand in view; the pose is the last one")
@@ -111,8 +111,8 @@ void bindTracker(py::module_& m) {
         .def_readonly("classify", &T::classify, "The part classifier (0 without one).")
         .def_readonly("mixture", &T::mixture, "The quadtree data mixtures.")
         .def_readonly("visibility", &T::visibility, "Occlusion map, contacts, self-overlap.")
-        .def_readonly("optimise", &T::optimise, "Both proposals and the selection.")
-        .def_readonly("initialise", &T::initialise, "Automatic initialisation (0 when tracked).")
+        .def_readonly("optimize", &T::optimize, "Both proposals and the selection.")
+        .def_readonly("initialize", &T::initialize, "Automatic initialisation (0 when tracked).")
         .def_readonly("total", &T::total, "The whole track() call.")
         .def(
             "to_dict",
@@ -134,7 +134,7 @@ void bindTracker(py::module_& m) {
             "status_name", [](const T& r) { return std::string(hotrack::trackStatusName(r.status)); },
             "'tracked', 'initialised', 'no_hand' or 'lost'.")
         .def_property_readonly("tracked", &isTracked,
-                               "True when the frame has a pose (TRACKED, INITIALISED or LOST), as "
+                               "True when the frame has a pose (TRACKED, INITIALIZED or LOST), as "
                                "`hotrack track` counts it.")
         .def_readonly("frame_index", &T::frame_index, "The index given with the frame.")
         .def_readonly("hand", &T::hand, "The hand's pose (HandPose).")

@@ -88,7 +88,7 @@ def test_tracker_usable_after_errors(cheap_tracker, frames):
     cheap_tracker.reset()
     r = cheap_tracker.track(_depth(frames), _color(frames), index=3)
     assert r.frame_index == 3
-    assert r.status in (hotrack.TrackStatus.INITIALISED, hotrack.TrackStatus.NO_HAND)
+    assert r.status in (hotrack.TrackStatus.INITIALIZED, hotrack.TrackStatus.NO_HAND)
 
 
 def _first_frame_params(tracker, depth, color):

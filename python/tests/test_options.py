@@ -97,7 +97,7 @@ def test_defaults_are_the_trackers():
     opts = hotrack.TrackerOptions()
     assert opts.weights.semantic == hotrack.tracker_weight_defaults().semantic == 1e-7
     assert opts.optimizer.kind == hotrack.OptimizerKind.LBFGS
-    assert opts.energy.normalise_alignment
+    assert opts.energy.normalize_alignment
     assert opts.label_preference == pytest.approx(1.003)
     assert opts.input.plane.enabled
 

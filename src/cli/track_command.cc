@@ -129,7 +129,7 @@ hotrack::Status applyFlags(const TrackCliOptions& o, hotrack::TrackerOptions* op
     return hotrack::invalidArgument("--threads " + std::to_string(o.threads) + ": must be 1 or 2");
   options->two_threads = o.threads == 2;
   if (o.raw_alignment) {
-    options->energy.normalise_alignment = false;
+    options->energy.normalize_alignment = false;
     options->energy.self_overlap_weight = 1.0;
     options->energy.object_self_overlap_weight = -1.0;  // β = 1 for the object too
     // The paper's weights (no E_d), keeping E_f as --raw-alignment always has.

@@ -127,7 +127,7 @@ EnergyOptions EnergyOptions::paper() {
   EnergyOptions o;
   o.self_overlap_weight = 1.0;
   o.object_self_overlap_weight = -1.0;
-  o.normalise_alignment = false;
+  o.normalize_alignment = false;
   return o;
 }
 

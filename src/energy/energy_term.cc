@@ -100,7 +100,7 @@ AlignmentTerm::AlignmentTerm(const EnergyOptions& options) : options_(options) {
 double AlignmentTerm::accumulate(const PosedScene& scene, double weight,
                                  SceneGradient* gradient) {
   const double data_overlap = scene.inputs().data_self_overlap;
-  const double scale = options_.normalise_alignment && data_overlap > 0 ? 1.0 / data_overlap : 1.0;
+  const double scale = options_.normalize_alignment && data_overlap > 0 ? 1.0 / data_overlap : 1.0;
   weight *= scale;
   const double beta = options_.self_overlap_weight;
   const double beta_object = options_.object_self_overlap_weight >= 0

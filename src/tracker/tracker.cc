@@ -370,7 +370,7 @@ void Tracker::Impl::noHand(TrackResult* result) {
 }
 
 // Automatic initialisation from the frame alone: the object when it is not tracked, then the
-// hand (and both again) when the hand is not. ms.initialise stays 0 on tracked frames.
+// hand (and both again) when the hand is not. ms.initialize stays 0 on tracked frames.
 Status Tracker::Impl::initialiseStage(internal::InitWorkspace& ws, bool has_object,
                                       TrackStatus* status, TrackResult* result) {
   const internal::FrameInput& in = frame_input.input();
@@ -379,7 +379,7 @@ Status Tracker::Impl::initialiseStage(internal::InitWorkspace& ws, bool has_obje
     HOTRACK_RETURN_IF_ERROR(internal::searchObjectPose(ws, &previous.object));
     before_previous.object = previous.object;
     object_initialised = true;
-    result->ms.initialise = msSince(t);
+    result->ms.initialize = msSince(t);
   }
   if (!initialised) {
     ws.has_arm = internal::armCentroid(in, camera, &ws.arm_centroid) >= kMinArmSamples;
@@ -391,8 +391,8 @@ Status Tracker::Impl::initialiseStage(internal::InitWorkspace& ws, bool has_obje
     touches.clear();
     initialised = true;
     poor_frames = 0;
-    *status = TrackStatus::kInitialised;
-    result->ms.initialise = msSince(t);
+    *status = TrackStatus::kInitialized;
+    result->ms.initialize = msSince(t);
   }
   return Status();
 }
@@ -471,7 +471,7 @@ Status Tracker::Impl::optimiseStage(internal::InitWorkspace& ws, bool has_object
       result->proposals[std::size_t(*chosen)] = p.energies;
     }
   }
-  result->ms.optimise = msSince(t);
+  result->ms.optimize = msSince(t);
   return Status();
 }
 
@@ -484,7 +484,7 @@ Status Tracker::Impl::historyStage(TrackStatus status, int chosen, TrackResult* 
       result->confidence >= options.hand_scale_min_confidence) {
     const Clock::time_point t = Clock::now();
     HOTRACK_RETURN_IF_ERROR(measureScale(best).withContext("hand scale"));
-    result->ms.optimise += msSince(t);
+    result->ms.optimize += msSince(t);
   }
   if (result->confidence < options.lost_confidence) {
     ++poor_frames;
@@ -663,7 +663,7 @@ Status Tracker::addEnergyTerm(const EnergyTermFactory& factory, double weight,
                            ": must be finite and >= 0, at most 1e6 (as every weight)");
   }
   const bool tracking = where.align || where.label || where.val;
-  if (!tracking && !where.initialise) {
+  if (!tracking && !where.initialize) {
     return invalidArgument("addEnergyTerm: the placement selects no energy");
   }
   if (weight == 0.0) return Status();
@@ -672,7 +672,7 @@ Status Tracker::addEnergyTerm(const EnergyTermFactory& factory, double weight,
   std::vector<std::pair<CombinedEnergy*, std::unique_ptr<EnergyTerm>>> made;
   if (where.align) made.emplace_back(m.proposals[0]->objective.get(), nullptr);
   if (where.label) made.emplace_back(m.proposals[1]->objective.get(), nullptr);
-  if (where.initialise) {
+  if (where.initialize) {
     made.emplace_back(m.init_search.get(), nullptr);
     made.emplace_back(m.init_val.get(), nullptr);
   }

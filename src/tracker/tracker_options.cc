@@ -113,7 +113,7 @@ const char* trackStatusName(TrackStatus status) {
   switch (status) {
     case TrackStatus::kTracked:
       return "tracked";
-    case TrackStatus::kInitialised:
+    case TrackStatus::kInitialized:
       return "initialised";
     case TrackStatus::kNoHand:
       return "no_hand";
@@ -124,7 +124,7 @@ const char* trackStatusName(TrackStatus status) {
 }
 
 bool hasPose(TrackStatus status) {
-  return status == TrackStatus::kTracked || status == TrackStatus::kInitialised ||
+  return status == TrackStatus::kTracked || status == TrackStatus::kInitialized ||
          status == TrackStatus::kLost;
 }
 
@@ -138,7 +138,7 @@ double proposalEnergy(const ProposalEnergies& e, int i) {
 
 double stageTime(const StageTimes& t, int i) {
   const double values[] = {t.segment,  t.classify,   t.mixture, t.visibility,
-                           t.optimise, t.initialise, t.total};
+                           t.optimize, t.initialize, t.total};
   static_assert(std::size(values) == kStageNames.size());
   return i >= 0 && i < int(std::size(values)) ? values[i] : std::nan("");
 }

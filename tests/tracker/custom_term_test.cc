@@ -174,13 +174,13 @@ TEST(CustomTerm, IsCalledOnBothProposalsThreadsFromItsOwnObjects) {
   // With the initialisation too: six objects.
   auto shared6 = std::make_shared<Shared>();
   EnergyTermPlacement everywhere;
-  everywhere.initialise = true;
+  everywhere.initialize = true;
   ASSERT_TRUE(tracker->addEnergyTerm(wristPull(shared6, trueWrist(0)), 1e-4, everywhere).ok());
   EXPECT_EQ(shared6->made, 6);
   tracker->reset();  // the next frame initialises: the init energies call it
   TrackResult r;
   ASSERT_TRUE(tracker->track(frames().frames[0].view(), &r).ok());
-  EXPECT_EQ(r.status, TrackStatus::kInitialised);
+  EXPECT_EQ(r.status, TrackStatus::kInitialized);
   EXPECT_GT(shared6->calls, 100);
 }
 
@@ -351,7 +351,7 @@ TEST(CustomTerm, TrackingWithATermDoesNotAllocateInTheSteadyState) {
     ASSERT_NE(tracker, nullptr);
     const Eigen::Vector3d target = trueWrist(0) + Eigen::Vector3d(0, -100, 0);
     EnergyTermPlacement everywhere;
-    everywhere.initialise = true;
+    everywhere.initialize = true;
     const Status added = tracker->addEnergyTerm(
         [target] { return std::make_unique<TipPull>(target); }, 1e-5, everywhere);
     ASSERT_TRUE(added.ok()) << added.toString();

@@ -108,7 +108,7 @@ class InitOrientation : public ::testing::Test {
     const Status s = (*tracker)->track(r.frame.view(), &result);
 
     EXPECT_TRUE(s.ok()) << s.toString();
-    EXPECT_EQ(result.status, TrackStatus::kInitialised);
+    EXPECT_EQ(result.status, TrackStatus::kInitialized);
     double sum = 0;
     for (int i = 0; i < kHandNumKeypoints; ++i)
       sum += (result.keypoints[std::size_t(i)] - r.keypoints[std::size_t(i)]).norm();

@@ -35,7 +35,7 @@ void initialiseEachFrame(int working_width, double bound_px) {
     hotrack::TrackResult result;
     const hotrack::Status s = (*tracker)->track(f.view(), &result);
     ASSERT_TRUE(s.ok()) << s.toString();
-    ASSERT_EQ(result.status, hotrack::TrackStatus::kInitialised) << f.source;
+    ASSERT_EQ(result.status, hotrack::TrackStatus::kInitialized) << f.source;
     double frame_sum = 0, frame_unnamed = 0;
     int frame_count = 0;
     std::array<Eigen::Vector2d, 5> px;

@@ -103,7 +103,7 @@ RgbdFrame uniformFrame(const CameraIntrinsics& camera, std::uint16_t depth, std:
 }
 
 bool tracking(TrackStatus s) {
-  return s == TrackStatus::kTracked || s == TrackStatus::kInitialised;
+  return s == TrackStatus::kTracked || s == TrackStatus::kInitialized;
 }
 
 // ---- Bad frames: an error naming what was wrong, and nothing changed ----
@@ -114,7 +114,7 @@ TEST(TrackerBadInput, EachBadFrameIsAnErrorAndTheNextGoodFrameIsStillTracked) {
   ASSERT_NE(tracker, nullptr);
   TrackResult r;
   ASSERT_TRUE(tracker->track(s.frames[0].view(), &r).ok());
-  ASSERT_EQ(r.status, TrackStatus::kInitialised);
+  ASSERT_EQ(r.status, TrackStatus::kInitialized);
 
   const RgbdFrameView good = s.frames[1].view();
   RgbdFrame small;
@@ -194,7 +194,7 @@ TEST(TrackerBadInput, AFrameWithoutAHandIsNoHandNotAnError) {
   }
   // The hand is found on the next real frame.
   ASSERT_TRUE(tracker->track(s.frames[5].view(), &r).ok());
-  EXPECT_EQ(r.status, TrackStatus::kInitialised);
+  EXPECT_EQ(r.status, TrackStatus::kInitialized);
 }
 
 TEST(TrackerBadInput, DepthWithoutColourNeedsATrackerWithoutObjectColours) {
@@ -205,7 +205,7 @@ TEST(TrackerBadInput, DepthWithoutColourNeedsATrackerWithoutObjectColours) {
   f.resize(s.info.camera.width, s.info.camera.height, false);
   TrackResult r;
   ASSERT_TRUE(tracker->track(s.frames[4].view(), &r).ok());
-  EXPECT_EQ(r.status, TrackStatus::kInitialised);
+  EXPECT_EQ(r.status, TrackStatus::kInitialized);
   // The sequence's object colour cannot be found without colour: an error naming it, and
   // the next frame is tracked from frame 4 as if the bad one had not come.
   Status st = tracker->track(f.view(), &r);
@@ -600,7 +600,7 @@ TEST(TrackerFuzz, AThousandFramesOfRandomDepthNeverCrash) {
       seconds, slowest, counts[0], counts[1], counts[2], counts[3], colourless, errors);
   EXPECT_EQ(errors, 0);
   EXPECT_GT(counts[int(TrackStatus::kNoHand)], 0);
-  EXPECT_GT(counts[int(TrackStatus::kInitialised)], 0);
+  EXPECT_GT(counts[int(TrackStatus::kInitialized)], 0);
 }
 
 }  // namespace

@@ -183,7 +183,7 @@ TEST(TrackerCreate, EachBadOptionIsAnErrorNamingIt) {
 
 TEST(TrackerCreate, StatusNames) {
   EXPECT_STREQ(trackStatusName(TrackStatus::kTracked), "tracked");
-  EXPECT_STREQ(trackStatusName(TrackStatus::kInitialised), "initialised");
+  EXPECT_STREQ(trackStatusName(TrackStatus::kInitialized), "initialised");
   EXPECT_STREQ(trackStatusName(TrackStatus::kNoHand), "no_hand");
   EXPECT_STREQ(trackStatusName(TrackStatus::kLost), "lost");
 }
@@ -339,7 +339,7 @@ TEST(TrackerModels, AnEmptyObjectModelTracksTheHandOnly) {
   EXPECT_FALSE(tracker->objectModel().empty());
   TrackResult r;
   ASSERT_TRUE(tracker->track(s.frames[0].view(), &r).ok());
-  EXPECT_EQ(r.status, TrackStatus::kInitialised);
+  EXPECT_EQ(r.status, TrackStatus::kInitialized);
   EXPECT_TRUE(r.has_object);
   EXPECT_TRUE(r.corners[0].has_value());
 
@@ -347,7 +347,7 @@ TEST(TrackerModels, AnEmptyObjectModelTracksTheHandOnly) {
   EXPECT_TRUE(tracker->objectModel().empty());
   ASSERT_TRUE(tracker->track(s.frames[1].view(), &r).ok());
   // setObjectModel resets: the frame initialises again, without an object.
-  EXPECT_EQ(r.status, TrackStatus::kInitialised);
+  EXPECT_EQ(r.status, TrackStatus::kInitialized);
   EXPECT_FALSE(r.has_object);
   for (const auto& c : r.corners) EXPECT_FALSE(c.has_value());
   EXPECT_EQ(r.touches, 0);
@@ -372,7 +372,7 @@ TEST(TrackerModels, SetPoseRejectsANonFinitePoseAndTracksFromAGoodOne) {
   // The rejected poses left the tracker as it was: the first frame initialises by itself.
   TrackResult r;
   ASSERT_TRUE(tracker->track(s.frames[0].view(), &r).ok());
-  EXPECT_EQ(r.status, TrackStatus::kInitialised);
+  EXPECT_EQ(r.status, TrackStatus::kInitialized);
 
   ASSERT_TRUE(tracker->setPose(s.truePose(1)).ok());
   ASSERT_TRUE(tracker->track(s.frames[1].view(), &r).ok());
@@ -418,7 +418,7 @@ TEST(TrackerModels, SetPoseRejectsBadRotationsAndPlacements) {
     EXPECT_NE(st.message().find(c.says), std::string::npos) << c.name << ": " << st.message();
   }
   ASSERT_TRUE(tracker->track(s.frames[0].view(), &r).ok());
-  EXPECT_EQ(r.status, TrackStatus::kInitialised);  // none of them was taken
+  EXPECT_EQ(r.status, TrackStatus::kInitialized);  // none of them was taken
   ASSERT_TRUE(tracker->track(s.frames[1].view(), &r).ok());
   EXPECT_EQ(r.status, TrackStatus::kTracked);
 }
@@ -429,21 +429,21 @@ TEST(TrackerModels, ResetMakesTheNextFrameInitialise) {
   ASSERT_NE(tracker, nullptr);
   TrackResult r;
   ASSERT_TRUE(tracker->track(s.frames[0].view(), &r).ok());
-  EXPECT_EQ(r.status, TrackStatus::kInitialised);
+  EXPECT_EQ(r.status, TrackStatus::kInitialized);
   ASSERT_TRUE(tracker->track(s.frames[1].view(), &r).ok());
   EXPECT_TRUE(r.status == TrackStatus::kTracked || r.status == TrackStatus::kLost)
       << trackStatusName(r.status);
-  EXPECT_EQ(r.ms.initialise, 0.0);
+  EXPECT_EQ(r.ms.initialize, 0.0);
   tracker->reset();
   ASSERT_TRUE(tracker->track(s.frames[2].view(), &r).ok());
-  EXPECT_EQ(r.status, TrackStatus::kInitialised);
-  EXPECT_GT(r.ms.initialise, 0.0);
+  EXPECT_EQ(r.status, TrackStatus::kInitialized);
+  EXPECT_GT(r.ms.initialize, 0.0);
 
   // reset() after setPose() forgets the pose too.
   ASSERT_TRUE(tracker->setPose(s.truePose(3)).ok());
   tracker->reset();
   ASSERT_TRUE(tracker->track(s.frames[3].view(), &r).ok());
-  EXPECT_EQ(r.status, TrackStatus::kInitialised);
+  EXPECT_EQ(r.status, TrackStatus::kInitialized);
 }
 
 TEST(TrackerModels, TheShippedForestIsTheDefaultClassifier) {
@@ -517,7 +517,7 @@ TEST(TrackerModels, AClassifierErrorIsReportedAndTheTrackerStaysUsable) {
   EXPECT_NE(st.message().find("classifier"), std::string::npos) << st.message();
   EXPECT_EQ(r.status, TrackStatus::kNoHand);
   ASSERT_TRUE(tracker->track(s.frames[0].view(), &r).ok());
-  EXPECT_EQ(r.status, TrackStatus::kInitialised);
+  EXPECT_EQ(r.status, TrackStatus::kInitialized);
 }
 
 // ---- Results ----
@@ -543,7 +543,7 @@ TEST(TrackerResult, IsFilledConsistently) {
     EXPECT_GT(r.proposals[0].evaluations, 0);
     EXPECT_GT(r.proposals[1].evaluations, 0);
     EXPECT_GT(r.ms.total, 0.0);
-    EXPECT_GE(r.ms.total, r.ms.optimise);
+    EXPECT_GE(r.ms.total, r.ms.optimize);
     // Eq. (2) with λ: the label proposal wins exactly when E_val(X1) < λ E_val(X0).
     const bool label_wins =
         r.proposals[1].val < tracker->options().label_preference * r.proposals[0].val;
@@ -614,12 +614,12 @@ TEST(TrackerAccuracy, AutomaticallyInitialisedWithTheOracle) {
   std::vector<TrackStatus> statuses;
   const Errors e = trackAll(s, *tracker, 30, &statuses);
   int initialised = 0;
-  for (TrackStatus st : statuses) initialised += st == TrackStatus::kInitialised;
+  for (TrackStatus st : statuses) initialised += st == TrackStatus::kInitialized;
   std::printf(
       "Rotate, 30 frames, automatic initialisation, oracle labels: fingertips %.1f mm, object "
       "%.1f mm, combined %.1f mm (%d frames scored, %d initialisations)\n",
       e.meanFingertips(), e.meanCorners(), e.meanCombined(), e.combined_frames, initialised);
-  EXPECT_EQ(statuses.front(), TrackStatus::kInitialised);
+  EXPECT_EQ(statuses.front(), TrackStatus::kInitialized);
   EXPECT_EQ(e.combined_frames, 30);
   // Measured 12.8 mm (at a46c576); the bound leaves room for changes to the initialisation.
   EXPECT_LT(e.meanCombined(), 50.0);
@@ -679,7 +679,7 @@ TEST(TrackerOptionsDefaults, OneDefaultPerFieldAndThePapersPreset) {
   EXPECT_EQ(defaults.weights.semantic, EnergyWeights().semantic);
   EXPECT_EQ(defaults.weights.coverage, EnergyWeights().coverage);
   EXPECT_EQ(defaults.energy.self_overlap_weight, EnergyOptions().self_overlap_weight);
-  EXPECT_EQ(defaults.energy.normalise_alignment, EnergyOptions().normalise_alignment);
+  EXPECT_EQ(defaults.energy.normalize_alignment, EnergyOptions().normalize_alignment);
   EXPECT_EQ(defaults.optimizer.kind, OptimizerOptions().kind);
   EXPECT_EQ(defaults.input.plane.enabled, SupportPlaneOptions().enabled);
   EXPECT_EQ(defaults.weights.semantic, 1e-7);
@@ -692,7 +692,7 @@ TEST(TrackerOptionsDefaults, OneDefaultPerFieldAndThePapersPreset) {
   EXPECT_EQ(paper.weights.limits, defaults.weights.limits);
   EXPECT_EQ(paper.energy.self_overlap_weight, 1.0);
   EXPECT_EQ(paper.energy.object_self_overlap_weight, -1.0);
-  EXPECT_FALSE(paper.energy.normalise_alignment);
+  EXPECT_FALSE(paper.energy.normalize_alignment);
   EXPECT_EQ(paper.optimizer.kind, OptimizerKind::kGradientDescent);
   EXPECT_EQ(paper.optimizer.iterations, 10);
   EXPECT_FALSE(paper.object_turns);

@@ -165,8 +165,8 @@ TrackedRun trackSequence(const std::string& dir, int working_width, int frames) 
     auto e = evaluateFrame(estimate, truth->rows[std::size_t(i)], info.object);
     if (e.ok() && e->combined_mm) run.combined += *e->combined_mm, ++run.frames;
     run.hand_gaussians += r.hand_data_gaussians;
-    run.stage_ms += r.ms.segment + r.ms.classify + r.ms.mixture + r.ms.visibility + r.ms.optimise +
-                    r.ms.initialise;
+    run.stage_ms += r.ms.segment + r.ms.classify + r.ms.mixture + r.ms.visibility + r.ms.optimize +
+                    r.ms.initialize;
     run.total_ms += r.ms.total;
   }
   if (run.frames > 0) run.combined /= run.frames;
