@@ -47,12 +47,15 @@ hotrack_add_example(minimal_track minimal_track/main.cc)
 hotrack_add_example(bench_recorded bench_recorded/main.cc)
 
 # The colour picker shows a window when it can: it needs OpenCV's highgui.
+# Its options are parsed with CLI11 (Debian libcli11-dev, header only), as the hotrack tool's.
 find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs highgui)
-if(OpenCV_FOUND)
+find_path(HOTRACK_EXAMPLES_CLI11_DIR CLI/CLI.hpp)
+if(OpenCV_FOUND AND HOTRACK_EXAMPLES_CLI11_DIR)
   hotrack_add_example(color_picker color_picker/main.cc
                       LINK opencv_core opencv_imgproc opencv_imgcodecs opencv_highgui)
+  target_include_directories(color_picker PRIVATE ${HOTRACK_EXAMPLES_CLI11_DIR})
 else()
-  message(STATUS "hotrack examples: color_picker skipped (OpenCV highgui not found)")
+  message(STATUS "hotrack examples: color_picker skipped (OpenCV highgui or CLI11 not found)")
 endif()
 
 # A custom energy term added to the tracker (its own folder and CMakeLists.txt).
@@ -79,5 +82,13 @@ if(HOTRACK_EXAMPLES_WITH_TESTS)
              COMMAND color_picker ${_seq} --frame 0 --at 193,120 --mask ${_seq}_mask.png)
     set_tests_properties(examples/color_picker PROPERTIES LABELS examples
                          FIXTURES_REQUIRED example_sequence ENVIRONMENT "DISPLAY=")
+    # --help is help (it was read as a file name before CLI11), and a bad --at an error naming it.
+    add_test(NAME examples/color_picker_help COMMAND color_picker --help)
+    set_tests_properties(examples/color_picker_help PROPERTIES LABELS examples
+                         PASS_REGULAR_EXPRESSION "--rect[^\n]*X,Y,W,H")
+    add_test(NAME examples/color_picker_bad_at COMMAND color_picker ${_seq} --at 12)
+    set_tests_properties(examples/color_picker_bad_at PROPERTIES LABELS examples
+                         FIXTURES_REQUIRED example_sequence
+                         PASS_REGULAR_EXPRESSION "--at 12: must be X,Y")
   endif()
 endif()

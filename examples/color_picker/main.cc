@@ -19,6 +19,7 @@
 #include <optional>
 #include <string>
 
+#include <CLI/CLI.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/highgui.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -29,13 +30,6 @@
 #include <hotrack/sequence.h>
 
 namespace {
-
-int usage() {
-  std::fprintf(stderr,
-               "usage: color_picker IMAGE|SEQUENCE_DIR [--frame N] [--at X,Y | --rect X,Y,W,H] "
-               "[--box N] [--mask OUT.png]\n");
-  return 2;
-}
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "color_picker: %s\n", message.c_str());
@@ -167,32 +161,35 @@ bool parseInts(const std::string& text, int count, int* out) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) return usage();
-  const std::string input = argv[1];
+  CLI::App app{"Finds the object's colour range (HSV) from a picture of it: a colour picture, or "
+               "a sequence directory's color/ frame."};
+  std::string input, at_text, rect_text, mask_path;
   int frame = 0;
+  Picker picker;
+  app.add_option("input", input, "IMAGE (PNG, JPEG) or SEQUENCE_DIR")->required();
+  app.add_option("--frame", frame, "The sequence's colour frame; >= 0, default 0")
+      ->check(CLI::NonNegativeNumber);
+  auto* at_option = app.add_option("--at", at_text, "X,Y: the object is around this pixel");
+  app.add_option("--rect", rect_text, "X,Y,W,H: the object fills this rectangle")
+      ->excludes(at_option);
+  app.add_option("--box", picker.box, "Side of the box picked around --at or a click, px; 1 "
+                                      "to 101, default 9")
+      ->check(CLI::Range(1, 101));
+  app.add_option("--mask", mask_path, "Write the picture with the pixels outside the range "
+                                      "darkened to this PNG");
+  CLI11_PARSE(app, argc, argv);
   std::optional<cv::Rect> rect;
   std::optional<cv::Point> at;
-  std::string mask_path;
-  Picker picker;
-  for (int i = 2; i < argc; i += 2) {
-    if (i + 1 >= argc) return usage();
-    const std::string flag = argv[i], value = argv[i + 1];
-    int v[4];
-    if (flag == "--frame" && parseInts(value, 1, v) && v[0] >= 0) {
-      frame = v[0];
-    } else if (flag == "--at" && parseInts(value, 2, v)) {
-      at = cv::Point(v[0], v[1]);
-    } else if (flag == "--rect" && parseInts(value, 4, v) && v[2] > 0 && v[3] > 0) {
-      rect = cv::Rect(v[0], v[1], v[2], v[3]);
-    } else if (flag == "--box" && parseInts(value, 1, v) && v[0] >= 1 && v[0] <= 101) {
-      picker.box = v[0];
-    } else if (flag == "--mask") {
-      mask_path = value;
-    } else {
-      return usage();
-    }
+  int v[4];
+  if (!at_text.empty()) {
+    if (!parseInts(at_text, 2, v)) return fail("--at " + at_text + ": must be X,Y");
+    at = cv::Point(v[0], v[1]);
   }
-  if (at && rect) return fail("give --at or --rect, not both");
+  if (!rect_text.empty()) {
+    if (!parseInts(rect_text, 4, v) || v[2] <= 0 || v[3] <= 0)
+      return fail("--rect " + rect_text + ": must be X,Y,W,H with W and H > 0");
+    rect = cv::Rect(v[0], v[1], v[2], v[3]);
+  }
 
   std::string path = input;
   std::error_code ec;
