@@ -85,19 +85,21 @@ void FrameInputStage::configure(const TrackerOptions& options,
 
 // What the part classifier reads of this frame: the segmented hand depth, its region of
 // interest, the object mask, and the last hand rotation while tracking.
-PartClassifierInput FrameInputStage::classifierInput() const {
+PartClassifierInput FrameInputStage::classifierInput(
+    const std::optional<Eigen::Matrix3d>& previous_hand_rotation) const {
   PartClassifierInput in;
   in.frame = input_.frame;
   in.hand_depth = DepthMmView{pipeline_.segmented().handDepthMm(), camera_.width, camera_.height};
   in.roi = pipeline_.segmented().roi();
   in.object_mask = pipeline_.segmented().objectMask();
   in.camera = camera_;
-  in.previous_hand_rotation = previous_rotation_;
+  in.previous_hand_rotation = previous_hand_rotation;
   return in;
 }
 
-Status FrameInputStage::attempt(const HandRegionHint& hint, PartClassifier* classifier,
-                                StageTimes* ms) {
+Status FrameInputStage::attempt(const HandRegionHint& hint,
+                                const std::optional<Eigen::Matrix3d>& previous_hand_rotation,
+                                PartClassifier* classifier, StageTimes* ms) {
   Clock::time_point t = Clock::now();
   HOTRACK_RETURN_IF_ERROR(pipeline_.segment(input_.frame, camera_, options_.input, hint));
   ms->segment += msSince(t);
@@ -106,7 +108,8 @@ Status FrameInputStage::attempt(const HandRegionHint& hint, PartClassifier* clas
   if (classifier != nullptr) {
     t = Clock::now();
     HOTRACK_RETURN_IF_ERROR(
-        classifier->classify(classifierInput(), &histograms_).withContext("classifier"));
+        classifier->classify(classifierInput(previous_hand_rotation), &histograms_)
+            .withContext("classifier"));
     histogram_view_ = histograms_.view();
     input_.histograms = &histogram_view_;
     ms->classify += msSince(t);
@@ -132,7 +135,6 @@ Status FrameInputStage::run(const RgbdFrameView& full_frame, const HandRegionHin
     input_.frame = reduced_.view();
     if (full_frame.color.empty()) input_.frame.color = ColorImageView();
   }
-  previous_rotation_ = previous_hand_rotation;
   pipeline_.setHandLikelihood(options_.input.hand_region.score_by_classifier
                                   ? dynamic_cast<HandLikelihood*>(classifier)
                                   : nullptr);
@@ -157,7 +159,7 @@ Status FrameInputStage::run(const RgbdFrameView& full_frame, const HandRegionHin
   HandAmount best_amount, last;
   std::size_t best_exclusions = 0;
   for (int attempt_index = 0;; ++attempt_index) {
-    HOTRACK_RETURN_IF_ERROR(attempt(hint_, classifier, ms));
+    HOTRACK_RETURN_IF_ERROR(attempt(hint_, previous_hand_rotation, classifier, ms));
     const HandRegion& region = pipeline_.handRegion();
     last = attemptAmount();
     const bool searching = region.found && !region.from_hint && options_.input.hand_region.enabled;
@@ -173,7 +175,7 @@ Status FrameInputStage::run(const RgbdFrameView& full_frame, const HandRegionHin
   }
   if (best_amount.area_mm2 > last.area_mm2) {  // back to the candidate with the most hand
     hint_.excluded_centres_mm.resize(best_exclusions);
-    HOTRACK_RETURN_IF_ERROR(attempt(hint_, classifier, ms));
+    HOTRACK_RETURN_IF_ERROR(attempt(hint_, previous_hand_rotation, classifier, ms));
   }
   input_.has_hand = input_.mixtures.ok() && pipeline_.handMixture().size() >= min_gaussians;
   if (!input_.has_hand) return Status();
@@ -213,10 +215,10 @@ void FrameInputStage::warmUp(PartClassifier* classifier) {
   input_ = FrameInput();
   input_.pipeline = &pipeline_;
   input_.frame = frame.view();
-  previous_rotation_.reset();
   if (pipeline_.segment(input_.frame, camera_, options_.input, HandRegionHint()).ok()) {
     const PartHistogramView* hist = nullptr;
-    if (classifier != nullptr && classifier->classify(classifierInput(), &histograms_).ok()) {
+    if (classifier != nullptr &&
+        classifier->classify(classifierInput(std::nullopt), &histograms_).ok()) {
       histogram_view_ = histograms_.view();
       hist = &histogram_view_;
     }

@@ -78,8 +78,11 @@ class FrameInputStage {
 
  private:
   // One attempt at the frame: find the hand with `hint`, classify, build the mixtures.
-  Status attempt(const HandRegionHint& hint, PartClassifier* classifier, StageTimes* ms);
-  PartClassifierInput classifierInput() const;
+  Status attempt(const HandRegionHint& hint,
+                 const std::optional<Eigen::Matrix3d>& previous_hand_rotation,
+                 PartClassifier* classifier, StageTimes* ms);
+  PartClassifierInput classifierInput(
+      const std::optional<Eigen::Matrix3d>& previous_hand_rotation) const;
 
   TrackerOptions options_;
   CameraIntrinsics camera_;
@@ -87,7 +90,6 @@ class FrameInputStage {
   RgbdFrame reduced_;
   // Whether reduced_ holds a frame: reduction > 1 and a frame was reduced since configure().
   bool last_reduced_ = false;
-  std::optional<Eigen::Matrix3d> previous_rotation_;
 
   InputPipeline pipeline_;
   PartHistograms histograms_;

@@ -105,7 +105,7 @@ struct Tracker::Impl {
   Status build();
   Status trackFrame(const RgbdFrameView& frame, TrackResult* result);
   void runProposal(int k);
-  void fillInitWorkspace(internal::InitWorkspace* ws, double self_overlap);
+  void fillInitWorkspace(internal::InitWorkspace* ws);
   Status visibilityAndTouchesAt(internal::InitWorkspace& ws, const ScenePose& pose);
   void useTouches(TrackResult* result);
   void fillEnergies(Proposal& p);
@@ -191,7 +191,7 @@ Status Tracker::Impl::build() {
   return Status();
 }
 
-void Tracker::Impl::fillInitWorkspace(internal::InitWorkspace* ws, double self_overlap) {
+void Tracker::Impl::fillInitWorkspace(internal::InitWorkspace* ws) {
   const bool has_object = !object_model.empty();
   ws->hand_model = &hand_model;
   ws->object_model = has_object ? &object_model : nullptr;
@@ -199,7 +199,7 @@ void Tracker::Impl::fillInitWorkspace(internal::InitWorkspace* ws, double self_o
   ws->object_data = has_object ? &frame_input.input().objectData() : nullptr;
   ws->camera = camera;
   ws->visibility_options = options.visibility;
-  ws->data_self_overlap = self_overlap;
+  ws->data_self_overlap = frame_input.input().data_self_overlap;
   ws->search_energy = init_search.get();
   ws->val_energy = init_val.get();
   ws->screen = screen_optimizer.get();
@@ -535,7 +535,7 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& full_frame, TrackResult* r
   }
 
   internal::InitWorkspace ws;
-  fillInitWorkspace(&ws, in.data_self_overlap);
+  fillInitWorkspace(&ws);
   TrackStatus status = TrackStatus::kTracked;
   HOTRACK_RETURN_IF_ERROR(initialiseStage(ws, has_object, &status, result));
   HOTRACK_RETURN_IF_ERROR(visibilityStage(ws, result));
