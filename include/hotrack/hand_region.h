@@ -92,12 +92,13 @@ struct HOTRACK_EXPORT HandRegionOptions {
   /// can take the hand's place (docs/defaults.md).
   double held_object_bonus = 1.0;
   /// Added to a frame-alone candidate's score when an arm leads to it: its walk starts at the
-  /// image's border or where the component goes on deeper, and runs longer than
-  /// hand_length_mm (a ball or a box on the table has no arm). 0 to 10, default 0: with 1 a
-  /// ball on the table no longer takes the hand's place in a generated scene (Grasp1 at
-  /// 640×480, 173 → 19 mm), but on the SR305 frames, where the hand held up before the torso
-  /// leaves no root, pieces of the torso won (36 → 73 px at 320×240).
-  double arm_bonus = 0.0;
+  /// image's border or where the component goes on deeper, runs longer than hand_length_mm,
+  /// and what it walks before the extremity is as wide as a forearm (20–150 mm: area over
+  /// length), not a strip along an edge or a torso. A ball or a box on the table has no arm.
+  /// 0 to 10, default 1: on the development scenes with a person and table things it keeps
+  /// a ball from taking the place of a hand that enters from the image's edge (38.6 → 18.8 mm,
+  /// 42.8 → 17.0 mm at 640×480); docs/defaults.md.
+  double arm_bonus = 1.0;
 
   /// ok, or an error naming the field ("hand_region.depth_jump_mm = 0: must be 1 to 500").
   Status validate() const;

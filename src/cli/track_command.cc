@@ -52,6 +52,7 @@ struct TrackCliOptions {
   double object_turn_min_difference = -1;  // < 0: the library's default
   int working_width = -1;                  // < 0: the library's default
   double held_object_bonus = -1;           // < 0: the library's default
+  bool score_by_classifier = false;
   double arm_bonus = -1;                   // < 0: the library's default
   std::string hand_scale;                  // empty: sequence.yaml's, estimated when absent
   bool keep_plane = false;
@@ -182,6 +183,7 @@ hotrack::Status applyFlags(const TrackCliOptions& o, hotrack::TrackerOptions* op
     options->object_turn_min_difference = o.object_turn_min_difference;
   if (o.working_width >= 0) options->working_width = o.working_width;
   if (o.held_object_bonus >= 0) options->input.hand_region.held_object_bonus = o.held_object_bonus;
+  if (o.score_by_classifier) options->input.hand_region.score_by_classifier = true;
   if (o.arm_bonus >= 0) options->input.hand_region.arm_bonus = o.arm_bonus;
   if (o.keep_plane) options->input.plane.enabled = false;
   if (o.no_hand_region) options->input.hand_region.enabled = false;
@@ -482,6 +484,9 @@ Command addTrackCommand(CLI::App& app) {
   sub->add_option("--arm-bonus", o->arm_bonus,
                   "Score added to a frame-alone hand candidate an arm leads to, 0 to 10")
       ->check(CLI::Range(0.0, 10.0));
+  sub->add_flag("--score-by-classifier", o->score_by_classifier,
+                "Score frame-alone hand candidates also by layer one's P(hand) over their "
+                "extremity (HandRegionOptions::score_by_classifier)");
   sub->add_flag("--no-temporal", o->no_temporal, "Ablation: w_t = 0");
   sub->add_flag("--no-hand-region", o->no_hand_region,
                 "Ablation: keep every pixel of the depth cut (torso, table, clutter) instead of "

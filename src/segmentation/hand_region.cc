@@ -19,6 +19,12 @@ constexpr int kLikelihoodSamples = 256;
 // −kLikelihoodWeight · 2.3, as much as a candidate 10 times too large or too small would
 // lose by its area at weight 1.
 constexpr double kLikelihoodWeight = 1.0;
+// An arm leads to a candidate when the walked slice before its extremity is as wide as a
+// forearm (its area over its length): not a strip along the image's border or a table's edge
+// (5–10 mm), not a torso or a wall (200 mm and more). A forearm is 50–90 mm wide, less seen
+// at a slant or cut by the slice; mm, of the default hand.
+constexpr double kMinForearmWidthMm = 20.0;
+constexpr double kMaxForearmWidthMm = 150.0;
 
 Status checkRange(const char* field, double value, double lo, double hi) {
   if (!(value >= lo && value <= hi))
@@ -287,13 +293,15 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
       }
       const double tip_r2 = hand_length * hand_length;
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      double count = 0, area = 0, object_area = 0;
+      double count = 0, area = 0, object_area = 0, arm_area = 0;
       // Every stride-th extremity pixel goes to the likelihood: at most about kLikelihoodSamples.
       const int stride = std::max(1, components_[c].pixels / kLikelihoodSamples);
       sample_xs_.clear(), sample_ys_.clear();
       for (std::size_t i = 0; i < n; ++i) {
         if (labels_[i] != c) continue;
         const float d = depthAt(i);
+        if (rooted && d <= slice_far && walk_mm_[i] >= 0 && walk_mm_[i] < from && isHand(i))
+          arm_area += double(d) * d * inv_fx * inv_fy;
         if (d > slice_far || (rooted && !(walk_mm_[i] >= from))) continue;
         if (rooted && (point(i, d) - tip).squaredNorm() > tip_r2) continue;
         if (!isHand(i)) {  // the object is walked through, not counted as hand
@@ -323,7 +331,11 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
       double score = -std::abs(std::log(area / hand_area)) -
                      2.5 * (components_[c].near_mm - global_near) / slice_depth;
       if (object_area >= options.min_object_area_mm2 * s * s) score += options.held_object_bonus;
-      if (rooted && longest > hand_length) score += options.arm_bonus;
+      if (rooted && longest > hand_length) {
+        const double width = arm_area / (longest - hand_length);
+        if (width >= kMinForearmWidthMm * s && width <= kMaxForearmWidthMm * s)
+          score += options.arm_bonus;
+      }
       if (!sample_xs_.empty()) {
         sample_p_.resize(sample_xs_.size());
         const Status scored = likelihood_->handProbability(

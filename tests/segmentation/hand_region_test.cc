@@ -263,10 +263,18 @@ class SplitLikelihood final : public hotrack::HandLikelihood {
 
 // A hand with its forearm from the image's bottom, and a box on the table beside it that is
 // nearer and hand-sized: the frame-alone score's first choice.
+// The finder's options without the arm bonus: the forearm of handBesideANearerBox would win
+// the hand its place by itself, and these tests are of the other rules.
+HandRegionOptions withoutArmBonus() {
+  HandRegionOptions options;
+  options.arm_bonus = 0.0;
+  return options;
+}
+
 Scene handBesideANearerBox() {
   Scene s;
   s.hand(90, 120, 520);
-  s.band(90, 239, 560, 90, 150, 525, 14);
+  s.band(90, 239, 560, 90, 135, 522, 14);  // the forearm, from the border into the palm
   s.rect(210, 95, 260, 145, 420.0f);
   return s;
 }
@@ -275,15 +283,19 @@ TEST(HandRegion, TheLikelihoodTurnsTheChoiceFromANearerBlob) {
   Scene plain = handBesideANearerBox();
   HandRegionFinder finder;
   HandRegion region;
-  ASSERT_TRUE(finder.find(plain.camera, plain.all(), {}, {}, plain.depth.data(),
-                          plain.object.data(), nullptr, &region).ok());
+  ASSERT_TRUE(finder
+                  .find(plain.camera, plain.all(), withoutArmBonus(), {}, plain.depth.data(),
+                        plain.object.data(), nullptr, &region)
+                  .ok());
   ASSERT_TRUE(region.found);
   EXPECT_GT(region.centre_mm.x(), 0) << "without a likelihood the nearer box is taken";
   Scene scored = handBesideANearerBox();
   SplitLikelihood likelihood(170);
   finder.setLikelihood(&likelihood);
-  ASSERT_TRUE(finder.find(scored.camera, scored.all(), {}, {}, scored.depth.data(),
-                          scored.object.data(), nullptr, &region).ok());
+  ASSERT_TRUE(finder
+                  .find(scored.camera, scored.all(), withoutArmBonus(), {}, scored.depth.data(),
+                        scored.object.data(), nullptr, &region)
+                  .ok());
   ASSERT_TRUE(region.found);
   EXPECT_GE(likelihood.calls, 2);
   EXPECT_LT(region.centre_mm.x(), 0) << "the hand-like candidate is taken";
@@ -304,7 +316,7 @@ TEST(HandRegion, TheHeldObjectBonusPrefersTheHandThatHoldsTheObject) {
   };
   HandRegionFinder finder;
   HandRegion region;
-  HandRegionOptions options;
+  HandRegionOptions options = withoutArmBonus();
   options.held_object_bonus = 0.0;
   Scene plain = holding();
   ASSERT_TRUE(finder.find(plain.camera, plain.all(), options, {}, plain.depth.data(),
@@ -312,7 +324,7 @@ TEST(HandRegion, TheHeldObjectBonusPrefersTheHandThatHoldsTheObject) {
   ASSERT_TRUE(region.found);
   EXPECT_GT(region.centre_mm.x(), 0) << "without the bonus the nearer box is taken";
   EXPECT_EQ(region.held_object_mm2, 0.0);
-  options = HandRegionOptions();
+  options = withoutArmBonus();
   EXPECT_EQ(options.held_object_bonus, 1.0);  // the default
   Scene held = holding();
   ASSERT_TRUE(finder.find(held.camera, held.all(), options, {}, held.depth.data(),
@@ -324,25 +336,47 @@ TEST(HandRegion, TheHeldObjectBonusPrefersTheHandThatHoldsTheObject) {
   EXPECT_NE(options.validate().message().find("held_object_bonus"), std::string::npos);
 }
 
-// The hand's forearm runs to the image's border, the box's nothing: with arm_bonus the hand
-// wins over the nearer box (off by default: on the SR305 frames it favoured the torso).
+// The hand's forearm runs to the image's border, the box's nothing: with arm_bonus (the
+// default) the hand wins over the nearer box; without it the box does.
 TEST(HandRegion, TheArmBonusPrefersTheCandidateAnArmLeadsTo) {
   HandRegionFinder finder;
   HandRegion region;
   HandRegionOptions options;
-  EXPECT_EQ(options.arm_bonus, 0.0);
-  Scene plain = handBesideANearerBox();
-  ASSERT_TRUE(finder.find(plain.camera, plain.all(), options, {}, plain.depth.data(),
-                          plain.object.data(), nullptr, &region).ok());
-  EXPECT_GT(region.centre_mm.x(), 0);
-  options.arm_bonus = 1.0;
+  EXPECT_EQ(options.arm_bonus, 1.0);
   Scene armed = handBesideANearerBox();
   ASSERT_TRUE(finder.find(armed.camera, armed.all(), options, {}, armed.depth.data(),
                           armed.object.data(), nullptr, &region).ok());
   ASSERT_TRUE(region.found);
   EXPECT_LT(region.centre_mm.x(), 0) << "the candidate with an arm is taken";
+  EXPECT_LT(region.centre_mm.y(), 20) << "its hand, not the forearm's end";
+  options.arm_bonus = 0.0;
+  Scene plain = handBesideANearerBox();
+  ASSERT_TRUE(finder
+                  .find(plain.camera, plain.all(), options, {}, plain.depth.data(),
+                        plain.object.data(), nullptr, &region)
+                  .ok());
+  EXPECT_GT(region.centre_mm.x(), 0) << "without the bonus the nearer box is taken";
   options.arm_bonus = -1;
   EXPECT_NE(options.validate().message().find("arm_bonus"), std::string::npos);
+}
+
+// What leads to the candidate must be as wide as a forearm: a strip 7 mm wide from the image's
+// border (a table's or a shoulder's edge on the SR305 frames) is not an arm, nor a slab 250 mm
+// wide (a torso), so the nearer box keeps its place.
+TEST(HandRegion, AStripOrATorsoIsNoArm) {
+  for (const double half_width_px : {2.0, 65.0}) {
+    Scene s;
+    s.hand(90, 120, 520);
+    s.band(90, 239, 560, 90, 135, 522, half_width_px);
+    s.rect(210, 95, 260, 145, 420.0f);
+    HandRegionFinder finder;
+    HandRegion region;
+    ASSERT_TRUE(
+        finder.find(s.camera, s.all(), {}, {}, s.depth.data(), s.object.data(), nullptr, &region)
+            .ok());
+    ASSERT_TRUE(region.found);
+    EXPECT_GT(region.centre_mm.x(), 0) << "half width " << half_width_px << " px: no arm";
+  }
 }
 
 // The tracker's retry: a candidate that held no hand is excluded and the next one is taken.
@@ -351,14 +385,18 @@ TEST(HandRegion, AnExcludedCandidateIsPassedOver) {
   Scene first = s;
   HandRegionFinder finder;
   HandRegion region;
-  ASSERT_TRUE(finder.find(first.camera, first.all(), {}, {}, first.depth.data(),
-                          first.object.data(), nullptr, &region).ok());
+  ASSERT_TRUE(finder
+                  .find(first.camera, first.all(), withoutArmBonus(), {}, first.depth.data(),
+                        first.object.data(), nullptr, &region)
+                  .ok());
   ASSERT_TRUE(region.found);
   ASSERT_GT(region.centre_mm.x(), 0);
   HandRegionHint hint;
   hint.excluded_centres_mm.push_back(region.centre_mm);
-  ASSERT_TRUE(finder.find(s.camera, s.all(), {}, hint, s.depth.data(), s.object.data(), nullptr,
-                          &region).ok());
+  ASSERT_TRUE(finder
+                  .find(s.camera, s.all(), withoutArmBonus(), hint, s.depth.data(), s.object.data(),
+                        nullptr, &region)
+                  .ok());
   ASSERT_TRUE(region.found);
   EXPECT_LT(region.centre_mm.x(), 0) << "the hand, once the box is excluded";
   // Bad exclusions are errors that name them.
