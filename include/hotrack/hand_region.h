@@ -122,6 +122,11 @@ struct HOTRACK_EXPORT HandRegionHint {
   /// one of these (mm, camera frame) are passed over. The tracker adds the last choice when it
   /// held no hand pixels (a box on the table) and searches again. At most 8, each finite.
   std::vector<Eigen::Vector3d> excluded_centres_mm;
+  /// With a centre: also score the frame-alone candidates (step 3), without letting them
+  /// choose, and report the best of them and the score of the one at the hinted hand
+  /// (HandRegion::alone_*): the tracker's check that it is not following the wrong thing.
+  /// Costs the candidates' walks, about 0.2 ms at 320×240. Default false.
+  bool score_alone = false;
 };
 
 /// The found hand.
@@ -144,6 +149,17 @@ struct HOTRACK_EXPORT HandRegion {
   /// mm²: the hand holds or touches the object (held_object_bonus). 0 with a hint and under
   /// min_object_area_mm2.
   double held_object_mm2 = 0;
+  /// With HandRegionHint::score_alone and a centre: the frame-alone candidates were scored.
+  bool alone_scored = false;
+  /// The best frame-alone candidate's score and extremity centre (mm, camera frame); the
+  /// lowest double and zero when there was none.
+  double alone_best_score = 0;
+  Eigen::Vector3d alone_best_centre_mm = Eigen::Vector3d::Zero();
+  /// The best score among the frame-alone candidates whose extremity centre lies within a hand
+  /// length of the hinted centre (the hand being followed, seen as a candidate); the lowest
+  /// double when none does (what is followed is no candidate: a thing under min_area_mm2, or
+  /// not among the nearest max_candidates).
+  double alone_hint_score = 0;
 };
 
 /// How hand-like pixels look to a per-pixel classifier, for scoring hand candidates by more

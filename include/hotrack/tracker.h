@@ -133,6 +133,17 @@ struct HOTRACK_EXPORT TrackerOptions {
   /// Consecutive poorly explained frames after which tracking is lost and the next frame
   /// re-initialises; 1 to 1000, default 5.
   int lost_frames = 5;
+  /// Every this many tracked frames the hand finder also scores the frame-alone candidates
+  /// (HandRegionHint::score_alone): when the best of them lies away from the followed hand
+  /// and outscores it by recheck_margin on three checks in a row, the tracker takes it and
+  /// re-initialises there (a start on a ball or a box that the real hand, coming into view with
+  /// its arm or taking the object, now outscores). Frames, 0 (off) to 1000, default 5; about
+  /// 0.2 ms a check.
+  int recheck_every = 5;
+  /// The score points (HandRegion::score: one is what a candidate e times too large loses by
+  /// its area, or what an arm or a held object adds) by which the other candidate must win;
+  /// 0 to 10, default 1.
+  double recheck_margin = 1.0;
   /// The part classifier create() makes: kForest (default) loads the shipped forests (§3) with
   /// `forest` (its hand_side is taken from hand_side above); kNone makes none (E_s then has no
   /// labels unless setPartClassifier gives a classifier, e.g. the oracle).

@@ -3391,6 +3391,20 @@ class TrackerOptions:
     @lost_frames.setter
     def lost_frames(self, value: int) -> None: ...
     @property
+    def recheck_every(self) -> int:
+        """Every this many tracked frames, switch to a frame-alone hand candidate elsewhere that
+        outscores the followed hand; frames, 0 (off) to 1000, 5.
+        """
+        ...
+    @recheck_every.setter
+    def recheck_every(self, value: int) -> None: ...
+    @property
+    def recheck_margin(self) -> float:
+        """The score points the other candidate must win by; 0 to 10, 1."""
+        ...
+    @recheck_margin.setter
+    def recheck_margin(self, value: float) -> None: ...
+    @property
     def part_classifier(self) -> PartClassifierChoice:
         """FOREST (default: the shipped forests) or NONE."""
         ...

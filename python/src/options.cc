@@ -377,6 +377,10 @@ void bindOptions(py::module_& m) {
         .RW(two_threads, "Run the two proposals on two threads; default True.")
         .RW(lost_confidence, "Confidence below which a frame is poorly explained; [0, 1], 0.35.")
         .RW(lost_frames, "Poorly explained frames before tracking is lost; 1 to 1000, 5.")
+        .RW(recheck_every,
+            "Every this many tracked frames, switch to a frame-alone hand candidate elsewhere "
+            "that outscores the followed hand; frames, 0 (off) to 1000, 5.")
+        .RW(recheck_margin, "The score points the other candidate must win by; 0 to 10, 1.")
         .RW(part_classifier, "FOREST (default: the shipped forests) or NONE.")
         .RW(forest, "ForestClassifierOptions (its hand_side is taken from hand_side).")
         .RW(object,

@@ -51,6 +51,7 @@ struct TrackCliOptions {
   bool no_object_turns = false;
   double object_turn_min_difference = -1;  // < 0: the library's default
   int working_width = -1;                  // < 0: the library's default
+  int recheck_every = -1;                  // < 0: the library's default
   double held_object_bonus = -1;           // < 0: the library's default
   bool score_by_classifier = false;
   double arm_bonus = -1;                   // < 0: the library's default
@@ -182,6 +183,7 @@ hotrack::Status applyFlags(const TrackCliOptions& o, hotrack::TrackerOptions* op
   if (o.object_turn_min_difference >= 0)
     options->object_turn_min_difference = o.object_turn_min_difference;
   if (o.working_width >= 0) options->working_width = o.working_width;
+  if (o.recheck_every >= 0) options->recheck_every = o.recheck_every;
   if (o.held_object_bonus >= 0) options->input.hand_region.held_object_bonus = o.held_object_bonus;
   if (o.score_by_classifier) options->input.hand_region.score_by_classifier = true;
   if (o.arm_bonus >= 0) options->input.hand_region.arm_bonus = o.arm_bonus;
@@ -477,6 +479,10 @@ Command addTrackCommand(CLI::App& app) {
   sub->add_option("--working-width", o->working_width,
                   "The widest image the input stage works on, px: wider frames are reduced by a "
                   "whole factor first (default 320; 0: the full resolution)");
+  sub->add_option("--recheck-every", o->recheck_every,
+                  "Every N tracked frames, switch to a frame-alone hand candidate elsewhere that "
+                  "outscores the followed hand (default 5; 0: never)")
+      ->check(CLI::Range(0, 1000));
   sub->add_option("--held-object-bonus", o->held_object_bonus,
                   "Score added to a frame-alone hand candidate that holds object-coloured "
                   "pixels, 0 to 10")

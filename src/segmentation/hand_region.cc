@@ -221,8 +221,10 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
     }
   }
 
-  // 3. Without a hint: the nearest few components' extremities, scored.
-  if (chosen < 0) {
+  // 3. Without a hint: the nearest few components' extremities, scored. With a hint and
+  // score_alone: scored too, for the tracker's check, but the hint's choice stands (choose
+  // false). The hint's components keep is_hand; the walks read only labels and depths.
+  auto searchAlone = [&](bool choose) {
     order_.clear();
     for (int c = 0; c < int(components_.size()); ++c)
       if (components_[c].area_mm2 >= min_area) order_.push_back(c);
@@ -232,6 +234,9 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
     if (int(order_.size()) > options.max_candidates) order_.resize(options.max_candidates);
     std::fill_n(walk_mm_.begin(), n, -1.0f);
     double best_score = -std::numeric_limits<double>::max(), best_object_area = 0;
+    double hint_score = -std::numeric_limits<double>::max();
+    int best_c = -1;
+    Eigen::Vector3d best_centre = Eigen::Vector3d::Zero();
     const double global_near = order_.empty() ? 0.0 : components_[order_[0]].near_mm;
     for (int c : order_) {
       const float slice_far = components_[c].near_mm + float(slice_depth);
@@ -242,7 +247,7 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
         const float d = depthAt(i);
         if (d > slice_far) continue;
         int x = 0, y = 0;
-      columnRow(i, &x, &y);
+        columnRow(i, &x, &y);
         const int gx = x + rx, gy = y + ry;
         bool root = gx == 0 || gy == 0 || gx == W - 1 || gy == H - 1;
         const std::size_t nb[4] = {i - 1, i + 1, i - rw, i + rw};
@@ -259,7 +264,7 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
         const std::size_t i = std::size_t(queue_[head++]);
         const float d = depthAt(i);
         int x = 0, y = 0;
-      columnRow(i, &x, &y);
+        columnRow(i, &x, &y);
         const double px = d * inv_fx;
         for (int dy = -1; dy <= 1; ++dy) {
           for (int dx = -1; dx <= 1; ++dx) {
@@ -348,18 +353,35 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
           score += kLikelihoodWeight * std::log(std::max(mean, 0.02) / 0.5);
         }
       }
+      if (hint.has_centre &&
+          (sum / count - hint.centre_mm).squaredNorm() <= hand_length * hand_length)
+        hint_score = std::max(hint_score, score);
       if (score > best_score) {
         best_score = score;
         best_object_area = object_area;
-        chosen = c;
-        centre = sum / count;
+        best_c = c;
+        best_centre = sum / count;
       }
     }
+    if (!choose) {
+      region->alone_scored = true;
+      region->alone_best_score = best_score;
+      region->alone_best_centre_mm = best_c >= 0 ? best_centre : Eigen::Vector3d::Zero();
+      region->alone_hint_score = hint_score;
+      return;
+    }
+    chosen = best_c;
+    centre = best_centre;
     region->score = chosen >= 0 ? best_score : 0.0;
     region->held_object_mm2 =
         chosen >= 0 && best_object_area >= options.min_object_area_mm2 * s * s ? best_object_area
                                                                                : 0.0;
     if (chosen >= 0) components_[std::size_t(chosen)].is_hand = true;
+  };
+  if (chosen < 0) {
+    searchAlone(true);
+  } else if (hint.score_alone) {
+    searchAlone(false);
   }
 
   // 4. The object's colour components (object pixels only, the jump rule): the one the object

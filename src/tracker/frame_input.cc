@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <limits>
 
 #include "hotrack/forest_classifier.h"
 #include "hotrack/visibility.h"
@@ -20,6 +21,10 @@ double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
+// Consecutive frame-alone checks (TrackerOptions::recheck_every) another candidate must win
+// before the tracker switches to it: one frame's scores are noisy (a hand in mid-grasp scored
+// a point under a ball on the table for one check, after 80 frames tracked well).
+constexpr int kChecksToSwitch = 3;
 // Frame-alone hand candidates passed over after one that held no hand, before the frame counts
 // as without a hand: each retry costs another segmentation and classification.
 constexpr int kCandidateRetries = 2;
@@ -75,6 +80,8 @@ void FrameInputStage::configure(const TrackerOptions& options,
   camera_ = working_camera;
   reduction_ = reduction;
   last_reduced_ = false;
+  frames_since_check_ = 0;
+  outscored_checks_ = 0;
   if (reduction > 1) reduced_.resize(camera_.width, camera_.height, true);
   // The silhouette's buffers for the whole image, so that no frame allocates them.
   const std::size_t pixels = std::size_t(camera_.width) * std::size_t(camera_.height);
@@ -121,6 +128,20 @@ Status FrameInputStage::attempt(const HandRegionHint& hint,
   return Status();
 }
 
+// The check of TrackerOptions::recheck_every on the hinted attempt: the best frame-alone
+// candidate lies more than a hand length from the followed hand and beats the followed hand's
+// own frame-alone score by recheck_margin. When the followed hand is no candidate at all there
+// is nothing to compare, and the hint stands: the nearer clutter that fills the candidates'
+// places must not take over a hand that is tracked well.
+bool FrameInputStage::outscoredElsewhere(const HandRegion& region) const {
+  if (!region.from_hint || !region.alone_scored) return false;
+  constexpr double kNone = -std::numeric_limits<double>::max();
+  if (region.alone_best_score == kNone || region.alone_hint_score == kNone) return false;
+  const double hand_length = options_.input.hand_region.hand_length_mm * hint_.scale;
+  if ((region.alone_best_centre_mm - hint_.centre_mm).norm() <= hand_length) return false;
+  return region.alone_best_score - region.alone_hint_score >= options_.recheck_margin;
+}
+
 Status FrameInputStage::run(const RgbdFrameView& full_frame, const HandRegionHint& hint,
                             const std::optional<Eigen::Matrix3d>& previous_hand_rotation,
                             bool has_object, PartClassifier* classifier, StageTimes* ms) {
@@ -148,6 +169,14 @@ Status FrameInputStage::run(const RgbdFrameView& full_frame, const HandRegionHin
   // blob at 69 % (SR305, frame 230536/90, 25.7 → 412 px). A candidate holding the object is
   // the hand whatever layer one says (HandRegionOptions::held_object_bonus).
   hint_ = hint;
+  std::optional<Eigen::Matrix3d> rotation = previous_hand_rotation;
+  if (!hint.has_centre) {
+    frames_since_check_ = 0;
+    outscored_checks_ = 0;
+  } else if (options_.recheck_every > 0 && ++frames_since_check_ >= options_.recheck_every) {
+    hint_.score_alone = true;
+    frames_since_check_ = 0;
+  }
   const int min_gaussians = options_.init.min_hand_gaussians;
   auto attemptAmount = [&]() {
     HandAmount a;
@@ -159,8 +188,20 @@ Status FrameInputStage::run(const RgbdFrameView& full_frame, const HandRegionHin
   HandAmount best_amount, last;
   std::size_t best_exclusions = 0;
   for (int attempt_index = 0;; ++attempt_index) {
-    HOTRACK_RETURN_IF_ERROR(attempt(hint_, previous_hand_rotation, classifier, ms));
+    HOTRACK_RETURN_IF_ERROR(attempt(hint_, rotation, classifier, ms));
     const HandRegion& region = pipeline_.handRegion();
+    if (attempt_index == 0 && hint_.score_alone)
+      outscored_checks_ = outscoredElsewhere(region) ? outscored_checks_ + 1 : 0;
+    if (attempt_index == 0 && !input_.hand_switched && outscored_checks_ >= kChecksToSwitch) {
+      outscored_checks_ = 0;
+      // Search the frame alone from here, as the first frame is (with its retries).
+      hint_.has_centre = false;
+      hint_.score_alone = false;
+      rotation.reset();
+      input_.hand_switched = true;
+      attempt_index = -1;
+      continue;
+    }
     last = attemptAmount();
     const bool searching = region.found && !region.from_hint && options_.input.hand_region.enabled;
     const bool holds_object =
@@ -175,7 +216,7 @@ Status FrameInputStage::run(const RgbdFrameView& full_frame, const HandRegionHin
   }
   if (best_amount.area_mm2 > last.area_mm2) {  // back to the candidate with the most hand
     hint_.excluded_centres_mm.resize(best_exclusions);
-    HOTRACK_RETURN_IF_ERROR(attempt(hint_, previous_hand_rotation, classifier, ms));
+    HOTRACK_RETURN_IF_ERROR(attempt(hint_, rotation, classifier, ms));
   }
   input_.has_hand = input_.mixtures.ok() && pipeline_.handMixture().size() >= min_gaussians;
   if (!input_.has_hand) return Status();

@@ -39,6 +39,10 @@ struct FrameInput {
   /// Signed distance to the foreground's boundary per working pixel, px; null when no
   /// silhouette term is weighted or there is no hand.
   const float* silhouette_px = nullptr;
+  /// The tracked frame's check (TrackerOptions::recheck_every) found a frame-alone candidate
+  /// away from the followed hand that outscores it by recheck_margin: the input is of that
+  /// candidate, found from the frame alone, and the tracker re-initialises on it.
+  bool hand_switched = false;
 
   const DataMixture& handData() const { return pipeline->handMixture(); }
   const DataMixture& objectData() const { return pipeline->objectMixture(); }
@@ -81,6 +85,8 @@ class FrameInputStage {
   Status attempt(const HandRegionHint& hint,
                  const std::optional<Eigen::Matrix3d>& previous_hand_rotation,
                  PartClassifier* classifier, StageTimes* ms);
+  // The frame-alone check says another candidate outscores the followed hand (run()).
+  bool outscoredElsewhere(const HandRegion& region) const;
   PartClassifierInput classifierInput(
       const std::optional<Eigen::Matrix3d>& previous_hand_rotation) const;
 
@@ -96,6 +102,8 @@ class FrameInputStage {
   PartHistogramView histogram_view_;
   std::vector<float> silhouette_, silhouette_scratch_;
   HandRegionHint hint_;  // the hint with this frame's exclusions
+  int frames_since_check_ = 0;  // tracked frames since the last frame-alone check
+  int outscored_checks_ = 0;    // consecutive checks another candidate won
   FrameInput input_;
 };
 

@@ -528,6 +528,7 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& full_frame, TrackResult* r
   result->hand_data_gaussians = in.handData().size();
   result->object_data_gaussians = in.objectData().size();
   if (!in.mixtures.ok() && in.mixtures.code() != StatusCode::kNotFound) return in.mixtures;
+  if (in.hand_switched) initialised = false;  // another candidate outscored it: start there
   if (!in.has_hand) {
     noHand(result);
     result->ms.total = msSince(start);

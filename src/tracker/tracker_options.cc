@@ -88,6 +88,10 @@ Status TrackerOptions::validate() const {
     return fieldError("tracker.lost_confidence", lost_confidence, "must be in [0, 1]");
   }
   HOTRACK_RETURN_IF_ERROR(checkIntRange("tracker.lost_frames", lost_frames, 1, 1000));
+  HOTRACK_RETURN_IF_ERROR(checkIntRange("tracker.recheck_every", recheck_every, 0, 1000));
+  if (!(recheck_margin >= 0.0 && recheck_margin <= 10.0)) {
+    return fieldError("tracker.recheck_margin", recheck_margin, "must be in [0, 10]");
+  }
   if (!(object_turn_margin >= 0.0 && object_turn_margin <= 1.0)) {
     return fieldError("tracker.object_turn_margin", object_turn_margin, "must be in [0, 1]");
   }

@@ -379,6 +379,48 @@ TEST(HandRegion, AStripOrATorsoIsNoArm) {
   }
 }
 
+// The tracker's check (TrackerOptions::recheck_every): following the box by its hint, the
+// finder keeps the box but also scores the frame alone, where the hand with its arm wins; the
+// followed box is a candidate too, with its own lower score. Without score_alone nothing of
+// this is reported.
+TEST(HandRegion, ScoreAloneReportsABetterCandidateAwayFromTheHint) {
+  Scene first = handBesideANearerBox();
+  HandRegionFinder finder;
+  HandRegion region;
+  ASSERT_TRUE(finder
+                  .find(first.camera, first.all(), withoutArmBonus(), {}, first.depth.data(),
+                        first.object.data(), nullptr, &region)
+                  .ok());
+  ASSERT_GT(region.centre_mm.x(), 0) << "the box, without the arm bonus";
+  HandRegionHint hint;
+  hint.has_centre = true;
+  hint.centre_mm = region.centre_mm;
+  Scene followed = handBesideANearerBox();
+  ASSERT_TRUE(finder
+                  .find(followed.camera, followed.all(), {}, hint, followed.depth.data(),
+                        followed.object.data(), nullptr, &region)
+                  .ok());
+  EXPECT_TRUE(region.from_hint);
+  EXPECT_FALSE(region.alone_scored);
+  hint.score_alone = true;
+  Scene checked = handBesideANearerBox();
+  ASSERT_TRUE(finder
+                  .find(checked.camera, checked.all(), {}, hint, checked.depth.data(),
+                        checked.object.data(), nullptr, &region)
+                  .ok());
+  ASSERT_TRUE(region.found);
+  EXPECT_TRUE(region.from_hint);
+  EXPECT_GT(region.centre_mm.x(), 0) << "the hint's choice stands";
+  ASSERT_TRUE(region.alone_scored);
+  EXPECT_LT(region.alone_best_centre_mm.x(), 0) << "the hand is the frame-alone best";
+  EXPECT_GT(region.alone_hint_score, -1e300) << "the box is a candidate";
+  // By the arm bonus (1) less the box's lead without it (0.41).
+  EXPECT_NEAR(region.alone_best_score - region.alone_hint_score, 0.59, 0.05)
+      << "the hand's lead: " << region.alone_best_score << " against " << region.alone_hint_score;
+  // The box's pixels are dropped as before: the check changes nothing of what is kept.
+  EXPECT_EQ(checked.depth, followed.depth);
+}
+
 // The tracker's retry: a candidate that held no hand is excluded and the next one is taken.
 TEST(HandRegion, AnExcludedCandidateIsPassedOver) {
   Scene s = handBesideANearerBox();

@@ -152,6 +152,8 @@ TEST(TrackerCreate, EachBadOptionIsAnErrorNamingIt) {
       {"tracker.object_turn_margin", [](TrackerOptions& o) { o.object_turn_margin = -0.1; }},
       {"tracker.object_turn_margin", [&](TrackerOptions& o) { o.object_turn_margin = nan; }},
       {"tracker.lost_frames", [](TrackerOptions& o) { o.lost_frames = 0; }},
+      {"tracker.recheck_every", [](TrackerOptions& o) { o.recheck_every = -1; }},
+      {"tracker.recheck_margin", [](TrackerOptions& o) { o.recheck_margin = 11; }},
       {"tracker.proposals", [](TrackerOptions& o) { o.proposals = static_cast<ProposalMode>(9); }},
       {"optimizer.iterations", [](TrackerOptions& o) { o.optimizer.iterations = 0; }},
       {"init.hypotheses", [](TrackerOptions& o) { o.init.hypotheses = 0; }},
