@@ -3393,7 +3393,7 @@ class TrackerOptions:
     @property
     def recheck_every(self) -> int:
         """Every this many tracked frames, switch to a frame-alone hand candidate elsewhere that
-        outscores the followed hand; frames, 0 (off) to 1000, 5.
+        outscores the followed hand; frames, 0 (off, default) to 1000.
         """
         ...
     @recheck_every.setter
@@ -3468,6 +3468,14 @@ class TrackerOptions:
         ...
     @working_width.setter
     def working_width(self, value: int) -> None: ...
+    @property
+    def full_resolution_init(self) -> bool:
+        """When frames are reduced, the frame an initialisation starts from also goes through the
+        input stage at the full resolution, and the initialisation reads that; default True.
+        """
+        ...
+    @full_resolution_init.setter
+    def full_resolution_init(self, value: bool) -> None: ...
     def copy(self) -> TrackerOptions:
         """A copy."""
         ...

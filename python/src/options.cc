@@ -379,7 +379,7 @@ void bindOptions(py::module_& m) {
         .RW(lost_frames, "Poorly explained frames before tracking is lost; 1 to 1000, 5.")
         .RW(recheck_every,
             "Every this many tracked frames, switch to a frame-alone hand candidate elsewhere "
-            "that outscores the followed hand; frames, 0 (off) to 1000, 5.")
+            "that outscores the followed hand; frames, 0 (off, default) to 1000.")
         .RW(recheck_margin, "The score points the other candidate must win by; 0 to 10, 1.")
         .RW(part_classifier, "FOREST (default: the shipped forests) or NONE.")
         .RW(forest, "ForestClassifierOptions (its hand_side is taken from hand_side).")
@@ -406,6 +406,10 @@ void bindOptions(py::module_& m) {
         "smallest whole factor that brings it to this width or less (640×480 → 320×240); "
         "results stay in the full camera's mm. 0 works at the full resolution. 0 or [64, "
         "8192], default 320.");
+    c.def_readwrite(
+        "full_resolution_init", &T::full_resolution_init,
+        "When frames are reduced, the frame an initialisation starts from also goes through the "
+        "input stage at the full resolution, and the initialisation reads that; default True.");
     addCopy(c);
   }
 }

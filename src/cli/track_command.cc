@@ -52,6 +52,7 @@ struct TrackCliOptions {
   double object_turn_min_difference = -1;  // < 0: the library's default
   int working_width = -1;                  // < 0: the library's default
   int recheck_every = -1;                  // < 0: the library's default
+  bool no_full_resolution_init = false;
   double held_object_bonus = -1;           // < 0: the library's default
   bool score_by_classifier = false;
   double arm_bonus = -1;                   // < 0: the library's default
@@ -184,6 +185,7 @@ hotrack::Status applyFlags(const TrackCliOptions& o, hotrack::TrackerOptions* op
     options->object_turn_min_difference = o.object_turn_min_difference;
   if (o.working_width >= 0) options->working_width = o.working_width;
   if (o.recheck_every >= 0) options->recheck_every = o.recheck_every;
+  if (o.no_full_resolution_init) options->full_resolution_init = false;
   if (o.held_object_bonus >= 0) options->input.hand_region.held_object_bonus = o.held_object_bonus;
   if (o.score_by_classifier) options->input.hand_region.score_by_classifier = true;
   if (o.arm_bonus >= 0) options->input.hand_region.arm_bonus = o.arm_bonus;
@@ -479,9 +481,12 @@ Command addTrackCommand(CLI::App& app) {
   sub->add_option("--working-width", o->working_width,
                   "The widest image the input stage works on, px: wider frames are reduced by a "
                   "whole factor first (default 320; 0: the full resolution)");
+  sub->add_flag("--no-full-resolution-init", o->no_full_resolution_init,
+                "Initialise from the reduced frame too, not from the frame at its full "
+                "resolution (TrackerOptions::full_resolution_init)");
   sub->add_option("--recheck-every", o->recheck_every,
                   "Every N tracked frames, switch to a frame-alone hand candidate elsewhere that "
-                  "outscores the followed hand (default 5; 0: never)")
+                  "outscores the followed hand (default 0: never)")
       ->check(CLI::Range(0, 1000));
   sub->add_option("--held-object-bonus", o->held_object_bonus,
                   "Score added to a frame-alone hand candidate that holds object-coloured "

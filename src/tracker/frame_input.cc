@@ -218,6 +218,18 @@ Status FrameInputStage::run(const RgbdFrameView& full_frame, const HandRegionHin
     hint_.excluded_centres_mm.resize(best_exclusions);
     HOTRACK_RETURN_IF_ERROR(attempt(hint_, rotation, classifier, ms));
   }
+  if (input_.hand_switched) {
+    // The frame-alone search, with its retries, may come back to the followed hand (the
+    // candidate that outscored it called not hand by the classifier): then nothing is
+    // switched and the hand is tracked on from its hint, not started again.
+    const HandRegion& region = pipeline_.handRegion();
+    const double hand_length = options_.input.hand_region.hand_length_mm * hint.scale;
+    if (!region.found || (region.centre_mm - hint.centre_mm).norm() <= hand_length) {
+      input_.hand_switched = false;
+      hint_ = hint;
+      HOTRACK_RETURN_IF_ERROR(attempt(hint_, previous_hand_rotation, classifier, ms));
+    }
+  }
   input_.has_hand = input_.mixtures.ok() && pipeline_.handMixture().size() >= min_gaussians;
   if (!input_.has_hand) return Status();
 

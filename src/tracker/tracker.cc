@@ -82,6 +82,15 @@ struct Tracker::Impl {
   CameraIntrinsics camera;
   // Stages 1–4 and the silhouette: one frame in, one FrameInput out.
   internal::FrameInputStage frame_input;
+  // The same at the full camera, for the frames an initialisation starts from when frames are
+  // reduced (TrackerOptions::full_resolution_init); configured only then.
+  internal::FrameInputStage full_input;
+  bool use_full_input = false;
+  // This frame's input and its camera: frame_input at the working camera, or full_input at
+  // the full camera on an initialisation frame. Everything after the frame-input stage reads
+  // these.
+  const internal::FrameInputStage* active = &frame_input;
+  CameraIntrinsics active_camera;
 
   VisibilityMap visibility;
   TouchSet touches;
@@ -146,6 +155,10 @@ Status Tracker::Impl::build() {
   const int reduction = internal::reductionFactor(options.camera, options.working_width);
   camera = internal::reducedCamera(options.camera, reduction);
   frame_input.configure(options, camera, reduction);
+  use_full_input = reduction > 1 && options.full_resolution_init;
+  if (use_full_input) full_input.configure(options, options.camera, 1);
+  active = &frame_input;
+  active_camera = camera;
   for (int k = 0; k < 2; ++k) {
     proposals[k] = std::make_unique<Proposal>(options.energy);
     auto objective = CombinedEnergy::create(k == 0 ? EnergyKind::kAlign : EnergyKind::kLabel,
@@ -195,11 +208,11 @@ void Tracker::Impl::fillInitWorkspace(internal::InitWorkspace* ws) {
   const bool has_object = !object_model.empty();
   ws->hand_model = &hand_model;
   ws->object_model = has_object ? &object_model : nullptr;
-  ws->hand_data = &frame_input.input().handData();
-  ws->object_data = has_object ? &frame_input.input().objectData() : nullptr;
-  ws->camera = camera;
+  ws->hand_data = &active->input().handData();
+  ws->object_data = has_object ? &active->input().objectData() : nullptr;
+  ws->camera = active_camera;
   ws->visibility_options = options.visibility;
-  ws->data_self_overlap = frame_input.input().data_self_overlap;
+  ws->data_self_overlap = active->input().data_self_overlap;
   ws->search_energy = init_search.get();
   ws->val_energy = init_val.get();
   ws->screen = screen_optimizer.get();
@@ -319,7 +332,7 @@ Status Tracker::Impl::measureScale(const ScenePose& best) {
   }
   // The data's extent: the third farthest leaf near the model at each end (a stray leaf or two
   // aside).
-  const DataMixture& data = frame_input.input().handData();
+  const DataMixture& data = active->input().handData();
   std::array<double, 3> high = {-1e300, -1e300, -1e300}, low = {-1e300, -1e300, -1e300};
   for (int i = 0; i < data.size(); ++i) {
     const Eigen::Vector3d p(data.x()[i], data.y()[i], data.z()[i]);
@@ -373,7 +386,7 @@ void Tracker::Impl::noHand(TrackResult* result) {
 // hand (and both again) when the hand is not. ms.initialize stays 0 on tracked frames.
 Status Tracker::Impl::initialiseStage(internal::InitWorkspace& ws, bool has_object,
                                       TrackStatus* status, TrackResult* result) {
-  const internal::FrameInput& in = frame_input.input();
+  const internal::FrameInput& in = active->input();
   const Clock::time_point t = Clock::now();
   if (has_object && !object_initialised && !in.objectData().empty()) {
     HOTRACK_RETURN_IF_ERROR(internal::searchObjectPose(ws, &previous.object));
@@ -382,7 +395,7 @@ Status Tracker::Impl::initialiseStage(internal::InitWorkspace& ws, bool has_obje
     result->ms.initialize = msSince(t);
   }
   if (!initialised) {
-    ws.has_arm = internal::armCentroid(in, camera, &ws.arm_centroid) >= kMinArmSamples;
+    ws.has_arm = internal::armCentroid(in, active_camera, &ws.arm_centroid) >= kMinArmSamples;
     ScenePose best;
     double best_val = 0;
     HOTRACK_RETURN_IF_ERROR(
@@ -405,10 +418,10 @@ Status Tracker::Impl::visibilityStage(internal::InitWorkspace& ws, TrackResult* 
   inputs = internal::workspaceInputs(ws, previous, before_previous);
   inputs.occlusion_weights = visibility.occlusionWeights().data();
   useTouches(result);
-  const internal::FrameInput& in = frame_input.input();
+  const internal::FrameInput& in = active->input();
   if (in.silhouette_px != nullptr) {
     inputs.silhouette_distance_px = in.silhouette_px;
-    inputs.silhouette_camera = camera;
+    inputs.silhouette_camera = active_camera;
   }
   result->ms.visibility += msSince(t);
   return Status();
@@ -524,11 +537,29 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& full_frame, TrackResult* r
       full_frame, handRegionHint(),
       initialised ? std::optional<Eigen::Matrix3d>(previous.hand.rotation) : std::nullopt,
       has_object, classifier.get(), &result->ms));
+  active = &frame_input;
+  active_camera = camera;
   const internal::FrameInput& in = frame_input.input();
-  result->hand_data_gaussians = in.handData().size();
-  result->object_data_gaussians = in.objectData().size();
   if (!in.mixtures.ok() && in.mixtures.code() != StatusCode::kNotFound) return in.mixtures;
   if (in.hand_switched) initialised = false;  // another candidate outscored it: start there
+  // An initialisation at the working resolution is worse than at the full one on real frames
+  // (SR305: 36.4 against 14.0 px from one frame) while tracking from a pose is not: the frame
+  // an initialisation starts from goes through the input stage at the full camera too, and
+  // the initialisation and this frame's optimisation read that.
+  if (use_full_input && !initialised && in.has_hand) {
+    HOTRACK_RETURN_IF_ERROR(full_input
+                                .run(full_frame, handRegionHint(), std::nullopt, has_object,
+                                     classifier.get(), &result->ms)
+                                .withContext("full-resolution input"));
+    const internal::FrameInput& full = full_input.input();
+    if (!full.mixtures.ok() && full.mixtures.code() != StatusCode::kNotFound) return full.mixtures;
+    if (full.has_hand) {
+      active = &full_input;
+      active_camera = options.camera;
+    }
+  }
+  result->hand_data_gaussians = active->input().handData().size();
+  result->object_data_gaussians = active->input().objectData().size();
   if (!in.has_hand) {
     noHand(result);
     result->ms.total = msSince(start);
@@ -574,6 +605,7 @@ Expected<std::unique_ptr<Tracker>> Tracker::create(const TrackerOptions& options
     impl->classifier = std::move(*classifier);
   }
   impl->frame_input.warmUp(impl->classifier.get());
+  if (impl->use_full_input) impl->full_input.warmUp(impl->classifier.get());
   return std::unique_ptr<Tracker>(new Tracker(std::move(impl)));
 }
 

@@ -17,10 +17,11 @@ namespace {
 // regression of the input stage and is tightened as the tracker gets there.
 constexpr double kGoalPx = 10.0;
 
-// The frames are 640×480. With the defaults the tracker works at 320×240 (working_width); at the
-// full resolution the same frames gave 14.0 px (10 of 19 within the goal), at 320×240 36.4 px
-// (4 of 19) on 2026-12-25: the loss is real (22–36 px over other ways of sampling the reduced
-// pixels and 6–12 hypotheses, never under 19 px) and not understood yet (docs/accuracy.md).
+// The frames are 640×480. With the defaults the tracker tracks at 320×240 (working_width) but
+// initialises from the frame at its full resolution (full_resolution_init): from the reduced
+// frame alone the same frames gave 36.4 px (4 of 19 within the goal) against 14.0 px (10 of
+// 19) in full on 2026-12-25, a loss of the part labels at 320×240 that other ways of sampling
+// the reduced pixels (22–36 px) and 6–12 hypotheses did not remove (docs/accuracy.md).
 void initialiseEachFrame(int working_width, double bound_px) {
   const auto frames =
       hotrack_test::loadSr305(std::string(HOTRACK_TEST_SOURCE_DIR) + "/tests/data/sr305");
@@ -76,7 +77,7 @@ TEST(TrackerOnRealFrames, Sr305InitialisationFromEachFrameAloneAtFullResolution)
 }
 
 TEST(TrackerOnRealFrames, Sr305InitialisationFromEachFrameAloneWithTheDefaults) {
-  initialiseEachFrame(-1, 45.0);  // 36.4 px on 2026-12-25, at 320×240
+  initialiseEachFrame(-1, 30.0);  // 14.0 px (36.4 px before full_resolution_init)
 }
 
 }  // namespace
