@@ -91,10 +91,10 @@ struct HOTRACK_EXPORT TrackerOptions {
   int working_width = 320;
   /// When frames are reduced (working_width), the frame an initialisation starts from (the
   /// first, and each after a loss, a frame without a hand or a switch) also goes through the
-  /// input stage at the full resolution, and the initialisation reads that: on the SR305 real
-  /// frames a start from one frame is 14.0 px off at the full resolution against 36.4 px at
-  /// 320×240, while tracking from the last pose loses nothing reduced. Costs one full-size
-  /// input stage per initialisation (5–6 ms at 640×480) and its buffers. Default true.
+  /// input stage at the full resolution, and the initialisation reads that: a start from one
+  /// real frame is much better at the full resolution, tracking from the last pose is not
+  /// (docs/defaults.md). Costs one full-size input stage per initialisation (5–6 ms at
+  /// 640×480) and its buffers. Default true.
   bool full_resolution_init = true;
   /// The hand tracked, when no model is set with setHandModel: the default model of this side
   /// and scale (scale in [0.3, 3], default 1).
@@ -145,10 +145,8 @@ struct HOTRACK_EXPORT TrackerOptions {
   /// and outscores it by recheck_margin on three checks in a row, the tracker takes it and
   /// re-initialises there (a start on a ball or a box that the real hand, coming into view with
   /// its arm or taking the object, now outscores). Frames, 0 (off) to 1000, about 0.2 ms a
-  /// check. Default 0: on the long development sequences the frame-alone scores favoured a
-  /// torso or a table thing over a well-tracked hand for three checks in a row often enough
-  /// that every 5 frames cost 41.3 → 59.9 mm with the forests (docs/defaults.md); the
-  /// candidates' scores must get better before this can be on.
+  /// check. Default 0: the frame-alone scores still favour a torso or a table thing over a
+  /// well-tracked hand too often for it to help (docs/defaults.md).
   int recheck_every = 0;
   /// The score points (HandRegion::score: one is what a candidate e times too large loses by
   /// its area, or what an arm or a held object adds) by which the other candidate must win;
