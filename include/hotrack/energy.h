@@ -311,7 +311,8 @@ class HOTRACK_EXPORT CombinedEnergy final : public EnergyTerm {
 
   /// Adds `term` with `weight` to the sum (a term of your own: see PoseTerm below). The energy
   /// owns it from then on and evaluates it on the energy's thread. Errors (nothing added): a null
-  /// term, a weight that is not finite or is < 0; weight 0 is accepted and leaves the term out.
+  /// term, a weight that is not finite, < 0 or > kMaxEnergyWeight; weight 0 is accepted and
+  /// leaves the term out.
   Status add(std::unique_ptr<EnergyTerm> term, double weight);
 
   int termCount() const { return static_cast<int>(terms_.size()); }

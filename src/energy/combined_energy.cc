@@ -47,9 +47,10 @@ Expected<std::unique_ptr<CombinedEnergy>> CombinedEnergy::create(EnergyKind kind
 
 Status CombinedEnergy::add(std::unique_ptr<EnergyTerm> term, double weight) {
   if (term == nullptr) return invalidArgument(std::string(name()) + ".add: the term is null");
-  if (!(std::isfinite(weight) && weight >= 0.0)) {
+  if (!(std::isfinite(weight) && weight >= 0.0 && weight <= kMaxEnergyWeight)) {
     return invalidArgument(std::string(name()) + ".add: weight of '" + term->name() +
-                           "' = " + std::to_string(weight) + ": must be finite and >= 0");
+                           "' = " + std::to_string(weight) +
+                           ": must be finite and >= 0, at most 1e6 (kMaxEnergyWeight)");
   }
   if (weight == 0.0) return Status();  // as in create(): a term with weight 0 is left out
   terms_.push_back(std::move(term));

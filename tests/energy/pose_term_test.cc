@@ -249,7 +249,7 @@ TEST(PoseTerm, CombinedEnergyAddRejectsBadArguments) {
   Status s = (*e)->add(nullptr, 1.0);
   EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
   EXPECT_NE(s.message().find("null"), std::string::npos) << s.message();
-  for (double w : {-1.0, nan, std::numeric_limits<double>::infinity()}) {
+  for (double w : {-1.0, nan, std::numeric_limits<double>::infinity(), 1e300}) {
     s = (*e)->add(std::make_unique<SampleTerm>(), w);
     EXPECT_EQ(s.code(), StatusCode::kInvalidArgument) << w;
     EXPECT_NE(s.message().find("weight of 'sample'"), std::string::npos) << s.message();
