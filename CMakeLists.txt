@@ -35,6 +35,8 @@ include(HotrackCompilerOptions)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(Threads REQUIRED)
+# zlib: the CRC-32 of the forest files and of PNG headers (src/forest/forest_io.cc).
+find_package(ZLIB REQUIRED)
 # Highway: portable SIMD with run-time dispatch for the energy kernels (Debian libhwy-dev).
 find_package(hwy REQUIRED)
 # tinygltf (Debian libtinygltf-dev): reads the skinned glTF 2.0 hand mesh (src/sim/mesh_hand.cc).

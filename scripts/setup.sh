@@ -13,6 +13,7 @@ packages=(
   libbenchmark-tools  # compare.py: scripts/bench.sh --compare
   libcli11-dev
   libhwy-dev
+  zlib1g-dev  # crc32 of the forest files and PNG headers
   nlohmann-json3-dev  # summary.json and eval --json; tinygltf's JSON parser
   libtinygltf-dev  # tiny_gltf.h: the skinned glTF hand mesh (src/sim/mesh_hand.cc)
   libopenni2-dev  # the OpenNI2 capture example (examples/openni2), optional for the library

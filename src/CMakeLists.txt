@@ -32,7 +32,7 @@ target_include_directories(hotrack_objects
 target_link_libraries(hotrack_objects
   PUBLIC Eigen3::Eigen opencv_core
   PRIVATE opencv_imgproc opencv_imgcodecs Threads::Threads hwy::hwy hwy::hwy_contrib
-          hotrack_warnings)
+          ZLIB::ZLIB hotrack_warnings)
 # tinygltf and its JSON parser, header only and private: nothing of them reaches users.
 target_include_directories(hotrack_objects SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
 target_link_libraries(hotrack_objects PRIVATE nlohmann_json::nlohmann_json)
@@ -63,7 +63,8 @@ target_include_directories(hotrack PUBLIC
 target_compile_features(hotrack PUBLIC cxx_std_17)
 target_link_libraries(hotrack
   PUBLIC Eigen3::Eigen opencv_core
-  PRIVATE opencv_imgproc opencv_imgcodecs Threads::Threads hwy::hwy hwy::hwy_contrib)
+  PRIVATE opencv_imgproc opencv_imgcodecs Threads::Threads hwy::hwy hwy::hwy_contrib
+          ZLIB::ZLIB)
 
 generate_export_header(hotrack
   BASE_NAME HOTRACK
@@ -81,7 +82,7 @@ target_include_directories(hotrack_internal PUBLIC
   ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(hotrack_internal PUBLIC
   Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs Threads::Threads hwy::hwy
-  hwy::hwy_contrib)
+  hwy::hwy_contrib ZLIB::ZLIB)
 
 if(HOTRACK_BUILD_TOOLS)
   add_subdirectory(cli)

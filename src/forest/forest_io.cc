@@ -24,6 +24,8 @@
 #define HOTRACK_FOREST_IO_LITTLE_ENDIAN_HOST 1
 #endif
 
+#include <zlib.h>
+
 #include "io/file_check.h"
 
 namespace fs = std::filesystem;
@@ -42,22 +44,6 @@ constexpr std::size_t kTrailerBytes = 4;
 constexpr std::size_t kSizeOffset = 16;
 constexpr std::uint64_t kTreeHeadBytes = 8;
 constexpr std::uint64_t kBytesPerNode = 6 * 4;  // ux, uy, vx, vy, threshold, child
-
-// Slicing-by-8 tables: table[0] is the classic byte-at-a-time table, table[k][b] the CRC of
-// byte b followed by k zero bytes; eight bytes per step are ~4x faster than one.
-using CrcTables = std::array<std::array<std::uint32_t, 256>, 8>;
-
-CrcTables makeCrcTables() {
-  CrcTables t{};
-  for (std::uint32_t i = 0; i < 256; ++i) {
-    std::uint32_t c = i;
-    for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-    t[0][i] = c;
-  }
-  for (std::size_t k = 1; k < 8; ++k)
-    for (std::size_t i = 0; i < 256; ++i) t[k][i] = (t[k - 1][i] >> 8) ^ t[0][t[k - 1][i] & 0xFFu];
-  return t;
-}
 
 std::uint32_t readU32(const std::uint8_t* p) {
   return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 |
@@ -288,15 +274,7 @@ Status writeWhole(const std::string& path, const std::vector<std::uint8_t>& byte
 }  // namespace
 
 std::uint32_t crc32(const std::uint8_t* data, std::size_t size, std::uint32_t crc) {
-  static const CrcTables t = makeCrcTables();
-  crc = ~crc;
-  for (; size >= 8; data += 8, size -= 8) {
-    const std::uint32_t lo = crc ^ readU32(data), hi = readU32(data + 4);
-    crc = t[7][lo & 0xFFu] ^ t[6][(lo >> 8) & 0xFFu] ^ t[5][(lo >> 16) & 0xFFu] ^ t[4][lo >> 24] ^
-          t[3][hi & 0xFFu] ^ t[2][(hi >> 8) & 0xFFu] ^ t[1][(hi >> 16) & 0xFFu] ^ t[0][hi >> 24];
-  }
-  for (; size > 0; ++data, --size) crc = t[0][(crc ^ *data) & 0xFFu] ^ (crc >> 8);
-  return ~crc;
+  return static_cast<std::uint32_t>(::crc32_z(crc, data, size));  // zlib's
 }
 
 std::vector<std::uint8_t> serialiseForest(const Forest& forest) {

@@ -79,7 +79,7 @@ inline constexpr std::uint32_t kForestMaxStringBytes = 4096;
 /// loadForest reads the whole file into memory; larger files are refused before reading.
 inline constexpr std::uint64_t kForestMaxFileBytes = std::uint64_t(1) << 30;
 
-/// CRC-32 (IEEE 802.3, as zlib's crc32) of `size` bytes, continuing from `crc` (0 to start).
+/// CRC-32 (IEEE 802.3: zlib's crc32_z) of `size` bytes, continuing from `crc` (0 to start).
 std::uint32_t crc32(const std::uint8_t* data, std::size_t size, std::uint32_t crc = 0);
 
 /// The file's bytes for `forest`, always version kForestFormatVersion. Precondition:

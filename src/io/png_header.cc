@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include <zlib.h>
+
 namespace hotrack::internal {
 
 namespace {
@@ -45,13 +47,7 @@ std::string PngHeader::describe() const {
 }
 
 std::uint32_t pngCrc32(const std::uint8_t* data, std::size_t size) {
-  // Bitwise, without a table: it runs over 17 bytes per file.
-  std::uint32_t crc = 0xffffffffu;
-  for (std::size_t i = 0; i < size; ++i) {
-    crc ^= data[i];
-    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
-  }
-  return crc ^ 0xffffffffu;
+  return static_cast<std::uint32_t>(::crc32_z(0, data, size));  // zlib's, as libpng's
 }
 
 Expected<PngHeader> parsePngHeader(const std::uint8_t* data, std::size_t size,
