@@ -95,9 +95,10 @@ struct HOTRACK_EXPORT HandRegionOptions {
   /// image's border or where the component goes on deeper, runs longer than hand_length_mm,
   /// and what it walks before the extremity is as wide as a forearm (20–150 mm: area over
   /// length), not a strip along an edge or a torso. A ball or a box on the table has no arm.
-  /// 0 to 10, default 1: it keeps a ball from taking the place of a hand that enters from the
-  /// image's edge (docs/defaults.md).
-  double arm_bonus = 1.0;
+  /// 0 to 10, default 0: with 1 a ball no longer takes the place of a hand that enters from
+  /// the image's edge, but a tray rooted in the table behind it takes another's, and over
+  /// many starts it is a wash (docs/defaults.md).
+  double arm_bonus = 0.0;
 
   /// ok, or an error naming the field ("hand_region.depth_jump_mm = 0: must be 1 to 500").
   Status validate() const;

@@ -336,13 +336,14 @@ TEST(HandRegion, TheHeldObjectBonusPrefersTheHandThatHoldsTheObject) {
   EXPECT_NE(options.validate().message().find("held_object_bonus"), std::string::npos);
 }
 
-// The hand's forearm runs to the image's border, the box's nothing: with arm_bonus (the
-// default) the hand wins over the nearer box; without it the box does.
+// The hand's forearm runs to the image's border, the box's nothing: with arm_bonus the hand
+// wins over the nearer box; without it (the default) the box does.
 TEST(HandRegion, TheArmBonusPrefersTheCandidateAnArmLeadsTo) {
   HandRegionFinder finder;
   HandRegion region;
   HandRegionOptions options;
-  EXPECT_EQ(options.arm_bonus, 1.0);
+  EXPECT_EQ(options.arm_bonus, 0.0);
+  options.arm_bonus = 1.0;
   Scene armed = handBesideANearerBox();
   ASSERT_TRUE(finder.find(armed.camera, armed.all(), options, {}, armed.depth.data(),
                           armed.object.data(), nullptr, &region).ok());
@@ -362,8 +363,10 @@ TEST(HandRegion, TheArmBonusPrefersTheCandidateAnArmLeadsTo) {
 
 // What leads to the candidate must be as wide as a forearm: a strip 7 mm wide from the image's
 // border (a table's or a shoulder's edge on the SR305 frames) is not an arm, nor a slab 250 mm
-// wide (a torso), so the nearer box keeps its place.
+// wide (a torso), so the nearer box keeps its place even with the arm bonus.
 TEST(HandRegion, AStripOrATorsoIsNoArm) {
+  HandRegionOptions options;
+  options.arm_bonus = 1.0;
   for (const double half_width_px : {2.0, 65.0}) {
     Scene s;
     s.hand(90, 120, 520);
@@ -372,7 +375,8 @@ TEST(HandRegion, AStripOrATorsoIsNoArm) {
     HandRegionFinder finder;
     HandRegion region;
     ASSERT_TRUE(
-        finder.find(s.camera, s.all(), {}, {}, s.depth.data(), s.object.data(), nullptr, &region)
+        finder.find(s.camera, s.all(), options, {}, s.depth.data(), s.object.data(), nullptr,
+                    &region)
             .ok());
     ASSERT_TRUE(region.found);
     EXPECT_GT(region.centre_mm.x(), 0) << "half width " << half_width_px << " px: no arm";
@@ -392,12 +396,14 @@ TEST(HandRegion, ScoreAloneReportsABetterCandidateAwayFromTheHint) {
                         first.object.data(), nullptr, &region)
                   .ok());
   ASSERT_GT(region.centre_mm.x(), 0) << "the box, without the arm bonus";
+  HandRegionOptions armed;
+  armed.arm_bonus = 1.0;
   HandRegionHint hint;
   hint.has_centre = true;
   hint.centre_mm = region.centre_mm;
   Scene followed = handBesideANearerBox();
   ASSERT_TRUE(finder
-                  .find(followed.camera, followed.all(), {}, hint, followed.depth.data(),
+                  .find(followed.camera, followed.all(), armed, hint, followed.depth.data(),
                         followed.object.data(), nullptr, &region)
                   .ok());
   EXPECT_TRUE(region.from_hint);
@@ -405,7 +411,7 @@ TEST(HandRegion, ScoreAloneReportsABetterCandidateAwayFromTheHint) {
   hint.score_alone = true;
   Scene checked = handBesideANearerBox();
   ASSERT_TRUE(finder
-                  .find(checked.camera, checked.all(), {}, hint, checked.depth.data(),
+                  .find(checked.camera, checked.all(), armed, hint, checked.depth.data(),
                         checked.object.data(), nullptr, &region)
                   .ok());
   ASSERT_TRUE(region.found);

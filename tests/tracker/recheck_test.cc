@@ -88,6 +88,7 @@ Outcome track(int recheck_every) {
   options.camera = camera();
   options.part_classifier = hotrack::PartClassifierChoice::kNone;
   options.recheck_every = recheck_every;
+  options.input.hand_region.arm_bonus = 1.0;  // the hand's forearm wins it the frame-alone score
   auto tracker = hotrack::Tracker::create(options);
   EXPECT_TRUE(tracker.ok()) << tracker.status().toString();
   Outcome run;
