@@ -42,14 +42,21 @@ function(hotrack_add_example name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 
-hotrack_add_example(write_sequence write_sequence/main.cc)
-hotrack_add_example(minimal_track minimal_track/main.cc)
-hotrack_add_example(bench_recorded bench_recorded/main.cc)
+# The examples parse their options with CLI11 (Debian libcli11-dev, header only), as the hotrack
+# tool does; without it they are skipped.
+find_path(HOTRACK_EXAMPLES_CLI11_DIR CLI/CLI.hpp)
+if(HOTRACK_EXAMPLES_CLI11_DIR)
+  foreach(_example write_sequence minimal_track bench_recorded)
+    hotrack_add_example(${_example} ${_example}/main.cc)
+    target_include_directories(${_example} PRIVATE ${HOTRACK_EXAMPLES_CLI11_DIR})
+  endforeach()
+else()
+  message(STATUS "hotrack examples: write_sequence, minimal_track and bench_recorded skipped "
+                 "(CLI11 not found)")
+endif()
 
 # The colour picker shows a window when it can: it needs OpenCV's highgui.
-# Its options are parsed with CLI11 (Debian libcli11-dev, header only), as the hotrack tool's.
 find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs highgui)
-find_path(HOTRACK_EXAMPLES_CLI11_DIR CLI/CLI.hpp)
 if(OpenCV_FOUND AND HOTRACK_EXAMPLES_CLI11_DIR)
   hotrack_add_example(color_picker color_picker/main.cc
                       LINK opencv_core opencv_imgproc opencv_imgcodecs opencv_highgui)
@@ -69,14 +76,38 @@ add_subdirectory(openni2)
 if(HOTRACK_EXAMPLES_WITH_TESTS)
   # Each example runs in the suite on small inputs: a broken example fails it.
   set(_seq ${CMAKE_CURRENT_BINARY_DIR}/example_sequence)
-  add_test(NAME examples/write_sequence COMMAND write_sequence ${_seq} 8)
-  set_tests_properties(examples/write_sequence PROPERTIES LABELS examples
-                       FIXTURES_SETUP example_sequence)
-  add_test(NAME examples/minimal_track COMMAND minimal_track 4)
-  set_tests_properties(examples/minimal_track PROPERTIES LABELS examples)
-  add_test(NAME examples/bench_recorded COMMAND bench_recorded ${_seq} --frames 2 --min-time 0.01)
-  set_tests_properties(examples/bench_recorded PROPERTIES LABELS examples
-                       FIXTURES_REQUIRED example_sequence)
+  if(TARGET write_sequence)
+    add_test(NAME examples/write_sequence COMMAND write_sequence ${_seq} 8)
+    set_tests_properties(examples/write_sequence PROPERTIES LABELS examples
+                         FIXTURES_SETUP example_sequence)
+    add_test(NAME examples/minimal_track COMMAND minimal_track 4)
+    set_tests_properties(examples/minimal_track PROPERTIES LABELS examples)
+    add_test(NAME examples/bench_recorded
+             COMMAND bench_recorded ${_seq} --frames 2 --min-time 0.01)
+    set_tests_properties(examples/bench_recorded PROPERTIES LABELS examples
+                         FIXTURES_REQUIRED example_sequence)
+    # --help is help (it was read as a file name or a number before CLI11), and a value out of
+    # range an error naming the option; the values are checked before anything is read or written.
+    add_test(NAME examples/write_sequence_help COMMAND write_sequence --help)
+    set_tests_properties(examples/write_sequence_help PROPERTIES LABELS examples
+                         PASS_REGULAR_EXPRESSION "Frames to write; 1 to 100000, default 30")
+    add_test(NAME examples/write_sequence_bad_arg
+             COMMAND write_sequence ${CMAKE_CURRENT_BINARY_DIR}/example_sequence_bad_arg 0)
+    set_tests_properties(examples/write_sequence_bad_arg PROPERTIES LABELS examples
+                         PASS_REGULAR_EXPRESSION "FRAMES: Value 0 not in range 1 to 100000")
+    add_test(NAME examples/minimal_track_help COMMAND minimal_track --help)
+    set_tests_properties(examples/minimal_track_help PROPERTIES LABELS examples
+                         PASS_REGULAR_EXPRESSION "Frames to render and track[^\n]*1 to 100000, default 10")
+    add_test(NAME examples/minimal_track_bad_arg COMMAND minimal_track 4x)
+    set_tests_properties(examples/minimal_track_bad_arg PROPERTIES LABELS examples
+                         PASS_REGULAR_EXPRESSION "FRAMES: Value 4x not in range 1 to 100000")
+    add_test(NAME examples/bench_recorded_help COMMAND bench_recorded --help)
+    set_tests_properties(examples/bench_recorded_help PROPERTIES LABELS examples
+                         PASS_REGULAR_EXPRESSION "--min-time[^\n]*\n *Least time[^\n]*more than 0 and at most 60, default 0.2")
+    add_test(NAME examples/bench_recorded_bad_arg COMMAND bench_recorded ${_seq} --min-time 0)
+    set_tests_properties(examples/bench_recorded_bad_arg PROPERTIES LABELS examples
+                         PASS_REGULAR_EXPRESSION "--min-time: Value 0 not in range")
+  endif()
   if(TARGET color_picker)
     add_test(NAME examples/color_picker
              COMMAND color_picker ${_seq} --frame 0 --at 193,120 --mask ${_seq}_mask.png)

@@ -8,7 +8,8 @@ One start per sequence decides a tracking run's figure; this measures a start ru
 
 SET_DIR holds sequence directories (Rigid, Rotate, ...) or a sequences/ folder of them. --set
 changes an option for the run: arm=B (hand_region.arm_bonus), fri=0|1 (full_resolution_init),
-ww=W (working_width), hypotheses=N (init.hypotheses). Prints the mean and median fingertip
+ww=W (working_width), hypotheses=N (init.hypotheses), labels=oracle|none (the sequence's own
+labels/, the answer key, for an ablation; or no part classifier). Prints the mean and median fingertip
 error, the share of starts within 30 and 50 mm, and each sequence's median.
 """
 import argparse
@@ -24,6 +25,7 @@ SETTERS = {
     "fri": lambda o, v: setattr(o, "full_resolution_init", v == "1"),
     "ww": lambda o, v: setattr(o, "working_width", int(v)),
     "hypotheses": lambda o, v: setattr(o.init, "hypotheses", int(v)),
+    "labels": lambda o, v: setattr(o, "part_classifier", ht.PartClassifierChoice.NONE),
 }
 
 
@@ -61,7 +63,10 @@ def main():
             options = ht.TrackerOptions.for_sequence(src.info)
             for key, value in changes:
                 SETTERS[key](options, value)
-            result = ht.Tracker.create(options).track_frame(src.read(i))
+            tracker = ht.Tracker.create(options)
+            if ("labels", "oracle") in changes:
+                tracker.set_part_classifier(ht.OracleLabelClassifier.from_sequence(src.directory))
+            result = tracker.track_frame(src.read(i))
             e = float(np.linalg.norm(np.array(result.fingertips)[seen] - tips[seen], axis=1).mean())
             errors.append(e)
             per.setdefault(name, []).append(e)

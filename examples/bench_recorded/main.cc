@@ -15,11 +15,12 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include <hotrack/hotrack.h>
 
 namespace {
@@ -27,12 +28,6 @@ namespace {
 int fail(const hotrack::Status& status) {
   std::fprintf(stderr, "bench_recorded: %s\n", status.toString().c_str());
   return 1;
-}
-
-int usage() {
-  std::fprintf(stderr,
-               "usage: bench_recorded SEQUENCE_DIR [--frames N] [--first F] [--min-time SECONDS]\n");
-  return 2;
 }
 
 struct Term {
@@ -100,25 +95,35 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) return usage();
-  const std::string dir = argv[1];
+  CLI::App app{"Times the energy terms on the frames of a recorded sequence: nanoseconds per "
+               "evaluation, value only and with gradient, per frame and the median over them."};
+  std::string dir;
   int frames = 5;
   std::int64_t first = 0;
   double min_time = 0.2;
-  for (int i = 2; i < argc; i += 2) {
-    if (i + 1 >= argc) return usage();
-    const std::string flag = argv[i];
-    const double value = std::atof(argv[i + 1]);
-    if (flag == "--frames" && value >= 1) {
-      frames = int(value);
-    } else if (flag == "--first" && value >= 0) {
-      first = std::int64_t(value);
-    } else if (flag == "--min-time" && value > 0 && value <= 60) {
-      min_time = value;
-    } else {
-      return usage();
-    }
-  }
+  app.add_option("SEQUENCE_DIR", dir, "The recorded sequence (the hotrack sequence format)")
+      ->required();
+  app.add_option("--frames", frames, "Frames to time, from --first (fewer if the sequence ends "
+                                     "before); 1 or more, default 5")
+      ->check(CLI::Range(1, std::numeric_limits<int>::max()).description("INT >= 1"));
+  app.add_option("--first", first, "The first frame timed (its index); 0 or more, default 0")
+      ->check(CLI::Range(std::int64_t{0}, std::numeric_limits<std::int64_t>::max())
+                  .description("INT >= 0"));
+  // Seconds in (0, 60]: CLI::Range is inclusive, and 0 would time nothing.
+  const CLI::Validator seconds(
+      [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (end == text.c_str() || *end != '\0' || !(v > 0 && v <= 60))
+          return "Value " + text + " not in range: more than 0 and at most 60 seconds";
+        return {};
+      },
+      "in (0 - 60]");
+  app.add_option("--min-time", min_time, "Least time each term is evaluated for, per frame and "
+                                         "per kind (value, value with gradient), s; more than 0 "
+                                         "and at most 60, default 0.2")
+      ->check(seconds);
+  CLI11_PARSE(app, argc, argv);
 
   auto source = hotrack::ImageSequenceSource::open(dir);
   if (!source) return fail(source.status());

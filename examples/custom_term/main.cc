@@ -18,13 +18,13 @@
 //   custom_term SEQUENCE_DIR NX NY NZ D   your recording (the sequence format) and your table:
 //                                         the points x with n·x = D mm in the camera frame, n the
 //                                         unit normal pointing up, out of the table
+#include <CLI/CLI.hpp>
 #include <hotrack/hotrack.h>
 #include <unistd.h>  // getpid
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -234,11 +234,6 @@ bool checkTerm(const Plane& table, const hotrack::SequenceInfo& info) {
   return report->passed;
 }
 
-int usage() {
-  std::fprintf(stderr, "usage: custom_term [FRAMES]\n       custom_term SEQUENCE_DIR NX NY NZ D\n");
-  return 2;
-}
-
 int fail(const hotrack::Status& s) {
   std::fprintf(stderr, "custom_term: %s\n", s.toString().c_str());
   return 1;
@@ -247,13 +242,58 @@ int fail(const hotrack::Status& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string dir;
+  CLI::App app{"A term of one's own in the tracker, AboveTable (nothing goes through the table): "
+               "checks its gradient, tracks a sequence without and with it, and prints how far "
+               "the hand and the object went into the table."};
+  app.footer(
+      "custom_term [FRAMES]: generates the first FRAMES frames of the Grasp1 benchmark (a hand\n"
+      "  reaching for a box on a table) into a temporary directory, removed afterwards, and uses\n"
+      "  its table and its true part labels.\n"
+      "custom_term SEQUENCE_DIR NX NY NZ D: your recording and your table, the points x with\n"
+      "  n.x = D in the camera frame.");
+  std::string input;
+  double nx = 0, ny = 0, nz = 0, d = 0;
+  app.add_option("FRAMES|SEQUENCE_DIR", input,
+                 "Alone, FRAMES: frames of Grasp1 to generate and track; 1 to 100000, default "
+                 "120. Followed by NX NY NZ D: the recorded sequence's directory");
+  CLI::Option* nx_option =
+      app.add_option("NX", nx, "The table's normal n, x; camera frame, pointing up out of the "
+                               "table; any length but not zero (it is normalised)");
+  app.add_option("NY", ny, "The table's normal n, y");
+  app.add_option("NZ", nz, "The table's normal n, z");
+  CLI::Option* d_option =
+      app.add_option("D", d, "The table's offset: its points x have n.x = D, mm (for the n "
+                             "given, scaled with it)");
+  int frames = 120;
   Plane table;
+  try {
+    app.parse(argc, argv);
+    if (nx_option->count() == 0 && !input.empty()) {
+      std::string text = input;
+      const std::string bad = CLI::Range(1, 100000)(text);
+      if (!bad.empty())
+        throw CLI::ValidationError("FRAMES", bad + " (a SEQUENCE_DIR is followed by NX NY NZ D)");
+      frames = std::stoi(input);
+    } else if (nx_option->count() > 0) {
+      if (d_option->count() == 0)
+        throw CLI::ValidationError("D", "SEQUENCE_DIR needs all four of NX NY NZ D after it");
+      table.normal = Eigen::Vector3d(nx, ny, nz);
+      table.offset = d;
+      const double n = table.normal.norm();
+      if (!(n > 0) || !std::isfinite(n))
+        throw CLI::ValidationError("NX NY NZ", "the table's normal must be finite and not zero");
+      if (!std::isfinite(table.offset)) throw CLI::ValidationError("D", "must be finite");
+      table.normal /= n;
+      table.offset /= n;
+    }
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+
+  std::string dir;
   std::error_code ignored;  // removing the generated directory is best effort
-  const bool generated = argc <= 2;
+  const bool generated = nx_option->count() == 0;
   if (generated) {
-    const int frames = argc == 2 ? std::atoi(argv[1]) : 120;
-    if (frames <= 0) return usage();
     auto script = hotrack::BenchmarkScript::create(hotrack::BenchmarkSequence::kGrasp1);
     if (!script.ok()) return fail(script.status());
     // The table: the script's background plane that does not face the camera (the other one is
@@ -282,16 +322,8 @@ int main(int argc, char** argv) {
     const hotrack::Status s =
         hotrack::writeBenchmarkSequence(hotrack::BenchmarkSequence::kGrasp1, dir, options);
     if (!s.ok()) return fail(s);
-  } else if (argc == 6) {
-    dir = argv[1];
-    table.normal = Eigen::Vector3d(std::atof(argv[2]), std::atof(argv[3]), std::atof(argv[4]));
-    table.offset = std::atof(argv[5]);
-    const double n = table.normal.norm();
-    if (!(n > 0) || !std::isfinite(n) || !std::isfinite(table.offset)) return usage();
-    table.normal /= n;
-    table.offset /= n;
   } else {
-    return usage();
+    dir = input;
   }
   std::printf("table: n = (%.3f, %.3f, %.3f), n·x = %.1f mm\n", table.normal.x(), table.normal.y(),
               table.normal.z(), table.offset);

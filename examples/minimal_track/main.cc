@@ -8,9 +8,9 @@
 // With a camera, the frames would come from a FrameSource instead (examples/openni2); the rest
 // is the same.
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 
+#include <CLI/CLI.hpp>
 #include <hotrack/hotrack.h>
 
 namespace {
@@ -23,11 +23,13 @@ int fail(const hotrack::Status& status) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int frames = argc > 1 ? std::atoi(argv[1]) : 10;
-  if (argc > 2 || frames < 1 || frames > 100000) {
-    std::fprintf(stderr, "usage: minimal_track [FRAMES]   (1 to 100000, default 10)\n");
-    return 2;
-  }
+  CLI::App app{"The smallest program that tracks: renders a scripted right hand holding a box "
+               "(the Rigid script), tracks each frame and prints the result beside the true "
+               "fingertips."};
+  int frames = 10;
+  app.add_option("FRAMES", frames, "Frames to render and track (30 fps); 1 to 100000, default 10")
+      ->check(CLI::Range(1, 100000));
+  CLI11_PARSE(app, argc, argv);
 
   // The scene: its camera, hand, object and the object's colour range (sequenceInfo) are what
   // a recorded sequence's sequence.yaml would hold.

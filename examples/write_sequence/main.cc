@@ -7,10 +7,10 @@
 //   write_sequence OUT_DIR [FRAMES]
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include <hotrack/hotrack.h>
 
 namespace {
@@ -81,16 +81,15 @@ int check(const hotrack::Status& status) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2 || argc > 3) {
-    std::fprintf(stderr, "usage: write_sequence OUT_DIR [FRAMES]\n");
-    return 2;
-  }
-  const std::string dir = argv[1];
-  const int frames = argc == 3 ? std::atoi(argv[2]) : 30;
-  if (frames < 1 || frames > 100000) {
-    std::fprintf(stderr, "write_sequence: FRAMES must be 1 to 100000\n");
-    return 2;
-  }
+  CLI::App app{"Writes a small synthetic sequence in the hotrack format (a blue ball circling in "
+               "front of a wall, 320x240, 30 fps) and reads it back through the library."};
+  std::string dir;
+  int frames = 30;
+  app.add_option("OUT_DIR", dir, "The sequence directory to write (created if missing)")
+      ->required();
+  app.add_option("FRAMES", frames, "Frames to write; 1 to 100000, default 30")
+      ->check(CLI::Range(1, 100000));
+  CLI11_PARSE(app, argc, argv);
 
   const hotrack::SequenceInfo info = makeInfo();
   auto writer = hotrack::SequenceWriter::create(dir, info);
