@@ -22,6 +22,7 @@
 #include "hotrack/pose.h"
 #include "hotrack/render.h"
 #include "hotrack/scene.h"
+#include "hotrack/scene_pose.h"
 #include "hotrack/segmentation.h"
 #include "hotrack/sequence.h"
 #include "hotrack/status.h"

@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "energy/combined_terms.h"
 #include "energy/posed_scene.h"
 #include "energy/terms.h"
 #include "hotrack/energy.h"
@@ -22,24 +23,15 @@ Expected<std::unique_ptr<CombinedEnergy>> CombinedEnergy::create(EnergyKind kind
     return invalidArgument("CombinedEnergy::create: unknown energy kind");
   }
   std::unique_ptr<CombinedEnergy> e(new CombinedEnergy(kind));
-  auto add = [&](std::unique_ptr<EnergyTerm> term, double w) {
-    if (w == 0.0) return;
-    e->terms_.push_back(std::move(term));
+  const internal::CombinedTerms terms = internal::combinedTerms(kind);
+  for (int i = 0; i < terms.count; ++i) {
+    const EnergyTermKind k = terms.kinds[std::size_t(i)];
+    const double w = internal::combinedWeight(k, weights);
+    if (w == 0.0) continue;  // a term with weight 0 is left out
+    auto term = makeEnergyTerm(k, options);
+    HOTRACK_RETURN_IF_ERROR(term.status());
+    e->terms_.push_back(std::move(term).value());
     e->weights_.push_back(w);
-  };
-  add(std::make_unique<AlignmentTerm>(options), 1.0);
-  if (kind == EnergyKind::kLabel) add(std::make_unique<SemanticTerm>(options), weights.semantic);
-  add(std::make_unique<JointLimitTerm>(), weights.limits);
-  if (kind == EnergyKind::kAlign) {
-    add(std::make_unique<TemporalTerm>(), weights.temporal);
-    add(std::make_unique<ContactTerm>(), weights.contact);
-    add(std::make_unique<OcclusionTerm>(), weights.occlusion);
-  }
-  // Both proposals, not E_val: the selection compares data fits (§6).
-  if (kind != EnergyKind::kVal) {
-    add(std::make_unique<DataCoverageTerm>(options), weights.coverage);
-    add(std::make_unique<SilhouetteTerm>(), weights.silhouette);
-    add(std::make_unique<HandSilhouetteTerm>(), weights.hand_silhouette);
   }
   e->last_values_.assign(e->terms_.size(), 0.0);
   return e;

@@ -3,6 +3,7 @@
 #include "hotrack/tracker.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -12,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "energy/combined_terms.h"
 #include "energy/terms.h"
 #include "tracker/frame_input.h"
 #include "tracker/initialise.h"
@@ -271,13 +273,20 @@ void Tracker::Impl::fillEnergies(Proposal& p) {
   e.silhouette = value(p.silhouette);
   e.hand_silhouette = value(p.hand_silhouette);
   e.coverage = w.coverage > 0 ? value(p.coverage) : 0.0;
-  // The terms of both proposals' objectives and not of E_val (CombinedEnergy::create).
-  const double shared = w.silhouette * e.silhouette + w.hand_silhouette * e.hand_silhouette +
-                        w.coverage * e.coverage;
-  e.align = e.alignment + w.limits * e.joint_limits + w.temporal * e.temporal +
-            w.contact * e.contact + w.occlusion * e.occlusion + shared;
-  e.label = e.alignment + w.semantic * e.semantic + w.limits * e.joint_limits + shared;
-  e.val = e.alignment + w.limits * e.joint_limits;
+  // The sums as CombinedEnergy::create makes them (energy/combined_terms.h).
+  std::array<double, internal::kEnergyTermKinds> values{};
+  values[std::size_t(EnergyTermKind::kAlignment)] = e.alignment;
+  values[std::size_t(EnergyTermKind::kSemantic)] = e.semantic;
+  values[std::size_t(EnergyTermKind::kJointLimits)] = e.joint_limits;
+  values[std::size_t(EnergyTermKind::kTemporal)] = e.temporal;
+  values[std::size_t(EnergyTermKind::kContact)] = e.contact;
+  values[std::size_t(EnergyTermKind::kOcclusion)] = e.occlusion;
+  values[std::size_t(EnergyTermKind::kSilhouette)] = e.silhouette;
+  values[std::size_t(EnergyTermKind::kHandSilhouette)] = e.hand_silhouette;
+  values[std::size_t(EnergyTermKind::kCoverage)] = e.coverage;
+  e.align = internal::combinedValue(EnergyKind::kAlign, w, values);
+  e.label = internal::combinedValue(EnergyKind::kLabel, w, values);
+  e.val = internal::combinedValue(EnergyKind::kVal, w, values);
   for (Proposal::UserTerm& u : p.user_terms) {
     double v = 0;
     Status s = u.term->evaluate(inputs, p.pose, &v, nullptr);
