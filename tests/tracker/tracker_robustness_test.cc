@@ -25,36 +25,18 @@
 #include <vector>
 
 #include "sim/distractors.h"
+#include "support/generated_sequence.h"
 #include "support/test_support.h"
 
 using namespace hotrack;
 
 namespace {
 
-struct GeneratedSequence {
-  hotrack_test::TempDir dir;
-  SequenceInfo info;
-  std::vector<RgbdFrame> frames;
-  PointTable truth;
-
+// The sequence's temporary directory starts "robust-" (support/generated_sequence.h).
+struct GeneratedSequence : hotrack_test::GeneratedSequence {
   GeneratedSequence(BenchmarkSequence kind, int count, bool distractors = false,
                     std::uint64_t seed = 1)
-      : dir(std::string("robust-") + benchmarkSequenceName(kind)) {
-    BenchmarkOptions options;
-    options.frames = count;
-    options.seed = seed;
-    options.distractor_person = options.distractor_table = distractors;
-    EXPECT_TRUE(writeBenchmarkSequence(kind, dir.path(), options).ok());
-    auto source = ImageSequenceSource::open(dir.path());
-    EXPECT_TRUE(source.ok()) << source.status().toString();
-    if (!source.ok()) return;
-    info = (*source)->info();
-    frames.resize(std::size_t(count));
-    for (int i = 0; i < count; ++i) EXPECT_TRUE((*source)->read(i, &frames[std::size_t(i)]).ok());
-    auto table = (*source)->readGroundTruth();
-    EXPECT_TRUE(table.ok());
-    if (table.ok()) truth = std::move(table).value();
-  }
+      : hotrack_test::GeneratedSequence("robust-", kind, count, distractors, seed) {}
 };
 
 const GeneratedSequence& rotateSequence() {
@@ -78,18 +60,8 @@ std::unique_ptr<Tracker> trackerFor(const GeneratedSequence& s, bool oracle) {
   return std::move(tracker).value();
 }
 
-// Mean distance of the tracked fingertips to the annotated true ones of frame i (NaN when
-// none is annotated).
 double fingertipError(const GeneratedSequence& s, int i, const TrackResult& r) {
-  const AnnotatedPoints& truth = s.truth.rows[std::size_t(i)];
-  double sum = 0;
-  int n = 0;
-  for (int f = 0; f < kNumFingertips; ++f) {
-    if (!truth.fingertips[std::size_t(f)]) continue;
-    sum += (r.fingertips[std::size_t(f)] - *truth.fingertips[std::size_t(f)]).norm();
-    ++n;
-  }
-  return n ? sum / n : std::nan("");
+  return s.fingertipError(i, r);
 }
 
 // A frame of the sequence's size with the same depth everywhere and black colour.

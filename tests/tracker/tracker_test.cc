@@ -11,14 +11,15 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <limits>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "support/generated_sequence.h"
 #include "support/test_support.h"
 
 using namespace hotrack;
@@ -27,39 +28,10 @@ namespace {
 
 // ---- A generated sequence, written once per process ----
 
-struct GeneratedSequence {
-  hotrack_test::TempDir dir;
-  SequenceInfo info;
-  std::vector<RgbdFrame> frames;
-  PointTable truth;
-
+// The sequence's temporary directory starts "tracker-" (support/generated_sequence.h).
+struct GeneratedSequence : hotrack_test::GeneratedSequence {
   GeneratedSequence(BenchmarkSequence kind, int count)
-      : dir(std::string("tracker-") + benchmarkSequenceName(kind)) {
-    BenchmarkOptions options;
-    options.frames = count;
-    EXPECT_TRUE(writeBenchmarkSequence(kind, dir.path(), options).ok());
-    auto source = ImageSequenceSource::open(dir.path());
-    EXPECT_TRUE(source.ok()) << source.status().toString();
-    if (!source.ok()) return;
-    info = (*source)->info();
-    frames.resize(std::size_t(count));
-    for (int i = 0; i < count; ++i) EXPECT_TRUE((*source)->read(i, &frames[std::size_t(i)]).ok());
-    auto table = (*source)->readGroundTruth();
-    EXPECT_TRUE(table.ok());
-    if (table.ok()) truth = std::move(table).value();
-  }
-
-  // The true scene pose of frame i from the ground truth's extra columns (synth.h).
-  ScenePose truePose(int i) const {
-    const auto& extra = truth.rows[std::size_t(i)].extra;
-    std::array<double, kHandNumDofs> hand{};
-    for (int k = 0; k < kHandNumDofs; ++k) hand[std::size_t(k)] = extra[std::size_t(k)].value_or(0);
-    ScenePose pose;
-    pose.hand = HandPose::fromVector(hand);
-    const Eigen::Quaterniond q(*extra[26], *extra[27], *extra[28], *extra[29]);
-    pose.object = RigidPose::fromQuaternion(q, Eigen::Vector3d(*extra[30], *extra[31], *extra[32]));
-    return pose;
-  }
+      : hotrack_test::GeneratedSequence("tracker-", kind, count) {}
 };
 
 const GeneratedSequence& rotateSequence() {
