@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,18 @@ struct GeneratedSequence {
     auto table = (*source)->readGroundTruth();
     EXPECT_TRUE(table.ok());
     if (table.ok()) truth = std::move(table).value();
+  }
+
+  /// A tracker for the sequence as `hotrack track` makes it: `options` (forSequence's, say) and
+  /// the sequence's object model. Null (with a test failure) when either cannot be made.
+  std::unique_ptr<hotrack::Tracker> tracker(const hotrack::TrackerOptions& options) const {
+    auto t = hotrack::Tracker::create(options);
+    EXPECT_TRUE(t.ok()) << t.status().toString();
+    if (!t.ok()) return nullptr;
+    auto object = hotrack::ObjectModel::fromShape(info.object);
+    EXPECT_TRUE(object.ok());
+    if (object.ok()) (*t)->setObjectModel(*object);
+    return std::move(t).value();
   }
 
   /// The true scene pose of frame i from the ground truth's extra columns (synth.h).

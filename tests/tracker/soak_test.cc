@@ -52,14 +52,7 @@ const hotrack_test::GeneratedSequence& sequence() {
 }
 
 std::unique_ptr<Tracker> newTracker() {
-  const auto& s = sequence();
-  auto tracker = Tracker::create(TrackerOptions::forSequence(s.info));
-  EXPECT_TRUE(tracker.ok()) << tracker.status().toString();
-  if (!tracker.ok()) return nullptr;
-  auto object = ObjectModel::fromShape(s.info.object);
-  EXPECT_TRUE(object.ok());
-  if (object.ok()) (*tracker)->setObjectModel(*object);
-  return std::move(tracker).value();
+  return sequence().tracker(TrackerOptions::forSequence(sequence().info));
 }
 
 // The clean sequence from its first frame: the mean fingertip error of its last 20 frames.

@@ -45,19 +45,15 @@ const GeneratedSequence& rotateSequence() {
 }
 
 std::unique_ptr<Tracker> trackerFor(const GeneratedSequence& s, bool oracle) {
-  auto tracker = Tracker::create(TrackerOptions::forSequence(s.info));
-  EXPECT_TRUE(tracker.ok()) << tracker.status().toString();
-  if (!tracker.ok()) return nullptr;
-  auto object = ObjectModel::fromShape(s.info.object);
-  EXPECT_TRUE(object.ok());
-  if (object.ok()) (*tracker)->setObjectModel(*object);
+  std::unique_ptr<Tracker> tracker = s.tracker(TrackerOptions::forSequence(s.info));
+  if (tracker == nullptr) return nullptr;
   if (oracle) {
     auto classifier = OracleLabelClassifier::fromSequence(s.dir.path());
     EXPECT_TRUE(classifier.ok());
     if (classifier.ok())
-      (*tracker)->setPartClassifier(std::shared_ptr<PartClassifier>(std::move(classifier).value()));
+      tracker->setPartClassifier(std::shared_ptr<PartClassifier>(std::move(classifier).value()));
   }
-  return std::move(tracker).value();
+  return tracker;
 }
 
 double fingertipError(const GeneratedSequence& s, int i, const TrackResult& r) {

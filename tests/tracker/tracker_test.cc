@@ -42,13 +42,7 @@ const GeneratedSequence& rotateSequence() {
 // A tracker for the sequence as `hotrack track` makes it: its camera, hand, object colours and
 // object model.
 std::unique_ptr<Tracker> trackerFor(const GeneratedSequence& s, TrackerOptions options) {
-  auto tracker = Tracker::create(options);
-  EXPECT_TRUE(tracker.ok()) << tracker.status().toString();
-  if (!tracker.ok()) return nullptr;
-  auto object = ObjectModel::fromShape(s.info.object);
-  EXPECT_TRUE(object.ok());
-  if (object.ok()) (*tracker)->setObjectModel(*object);
-  return std::move(tracker).value();
+  return s.tracker(options);
 }
 
 struct Errors {
