@@ -9,7 +9,7 @@ One start per sequence decides a tracking run's figure; this measures a start ru
 SET_DIR holds sequence directories (Rigid, Rotate, ...) or a sequences/ folder of them. --set
 changes an option for the run: arm=B (hand_region.arm_bonus), fri=0|1 (full_resolution_init),
 ww=W (working_width), hypotheses=N (init.hypotheses), labels=oracle|none (the sequence's own
-labels/, the answer key, for an ablation; or no part classifier). Prints the mean and median fingertip
+labels/, the answer key, for an ablation; or no part classifier), forest=DIR (forests from DIR). Prints the mean and median fingertip
 error, the share of starts within 30 and 50 mm, and each sequence's median.
 """
 import argparse
@@ -26,6 +26,7 @@ SETTERS = {
     "ww": lambda o, v: setattr(o, "working_width", int(v)),
     "hypotheses": lambda o, v: setattr(o.init, "hypotheses", int(v)),
     "labels": lambda o, v: setattr(o, "part_classifier", ht.PartClassifierChoice.NONE),
+    "forest": lambda o, v: setattr(o.forest, "model_dir", v),
 }
 
 
