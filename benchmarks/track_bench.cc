@@ -35,7 +35,7 @@
 // After the run the binary prints `track-median-ms: X`, X = total_ms of BM_Track/Rotate/2/lbfgs
 // (the tracker's defaults), and `track-640-ratio: R`, the 640×480 median over the 320×240 one of
 // the same run (goal ≤ 1.3), `track-640-full-ratio` the same in full, `track-640-clutter-ms`
-// (goal ≤ 10 ms).
+// (goal ≤ 10 ms), and `track-init-ms: I`, the slowest BM_TrackInit median (goal ≤ 40 ms).
 #include <benchmark/benchmark.h>
 #include <stdlib.h>
 #include <time.h>
@@ -65,6 +65,7 @@ using namespace hotrack;
 constexpr int kFrames = 60;
 constexpr BenchmarkSequence kSequences[] = {BenchmarkSequence::kRotate, BenchmarkSequence::kGrasp1};
 constexpr const char* kGoalName = "BM_Track/Rotate/2/lbfgs";
+constexpr double kInitGoalMs = 40.0;  // issue 19: one initialisation at 320×240, two cores
 
 // ---- The frames, generated once ----
 
@@ -569,5 +570,15 @@ int main(int argc, char** argv) {
   if (ms > 0 && vga_full >= 0)
     std::printf("track-640-full-ratio: %.2f (working_width 0: %.3f ms)\n", vga_full / ms, vga_full);
   if (clutter >= 0) std::printf("track-640-clutter-ms: %.3f\n", clutter);
+  // Issue 19's goal: an initialisation at 320×240 on two cores within 40 ms (the slowest of
+  // the sequences' medians).
+  double init = -1;
+  for (BenchmarkSequence kind : kSequences)
+    init = std::max(init,
+                    reporter.totalMs(std::string("BM_TrackInit/") + benchmarkSequenceName(kind)));
+  if (init >= 0) {
+    std::printf("track-init-ms: %.3f (goal <= %.0f ms: %s)\n", init, kInitGoalMs,
+                init <= kInitGoalMs ? "met" : "NOT met");
+  }
   return 0;
 }
