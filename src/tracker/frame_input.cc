@@ -137,8 +137,7 @@ bool FrameInputStage::outscoredElsewhere(const HandRegion& region) const {
   if (!region.from_hint || !region.alone_scored) return false;
   constexpr double kNone = -std::numeric_limits<double>::max();
   if (region.alone_best_score == kNone || region.alone_hint_score == kNone) return false;
-  const double hand_length = options_.input.hand_region.hand_length_mm * hint_.scale;
-  if ((region.alone_best_centre_mm - hint_.centre_mm).norm() <= hand_length) return false;
+  if ((region.alone_best_centre_mm - hint_.centre_mm).norm() <= handLengthMm()) return false;
   return region.alone_best_score - region.alone_hint_score >= options_.recheck_margin;
 }
 
@@ -223,8 +222,7 @@ Status FrameInputStage::run(const RgbdFrameView& full_frame, const HandRegionHin
     // candidate that outscored it called not hand by the classifier): then nothing is
     // switched and the hand is tracked on from its hint, not started again.
     const HandRegion& region = pipeline_.handRegion();
-    const double hand_length = options_.input.hand_region.hand_length_mm * hint.scale;
-    if (!region.found || (region.centre_mm - hint.centre_mm).norm() <= hand_length) {
+    if (!region.found || (region.centre_mm - hint.centre_mm).norm() <= handLengthMm()) {
       input_.hand_switched = false;
       hint_ = hint;
       HOTRACK_RETURN_IF_ERROR(attempt(hint_, previous_hand_rotation, classifier, ms));

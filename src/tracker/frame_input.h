@@ -85,6 +85,8 @@ class FrameInputStage {
   Status attempt(const HandRegionHint& hint,
                  const std::optional<Eigen::Matrix3d>& previous_hand_rotation,
                  PartClassifier* classifier, StageTimes* ms);
+  // The hand's length at this frame's hint's scale, mm (HandRegionOptions::hand_length_mm).
+  double handLengthMm() const { return options_.input.hand_region.hand_length_mm * hint_.scale; }
   // The frame-alone check says another candidate outscores the followed hand (run()).
   bool outscoredElsewhere(const HandRegion& region) const;
   PartClassifierInput classifierInput(

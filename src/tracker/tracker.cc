@@ -88,11 +88,10 @@ struct Tracker::Impl {
   // reduced (TrackerOptions::full_resolution_init); configured only then.
   internal::FrameInputStage full_input;
   bool use_full_input = false;
-  // This frame's input and its camera: frame_input at the working camera, or full_input at
-  // the full camera on an initialisation frame. Everything after the frame-input stage reads
-  // these.
+  // This frame's input: frame_input at the working camera, or full_input at the full camera
+  // on an initialisation frame. Everything after the frame-input stage reads it, and its
+  // camera (active->camera()).
   const internal::FrameInputStage* active = &frame_input;
-  CameraIntrinsics active_camera;
 
   VisibilityMap visibility;
   TouchSet touches;
@@ -160,7 +159,6 @@ Status Tracker::Impl::build() {
   use_full_input = reduction > 1 && options.full_resolution_init;
   if (use_full_input) full_input.configure(options, options.camera, 1);
   active = &frame_input;
-  active_camera = camera;
   for (int k = 0; k < 2; ++k) {
     proposals[k] = std::make_unique<Proposal>(options.energy);
     auto objective = CombinedEnergy::create(k == 0 ? EnergyKind::kAlign : EnergyKind::kLabel,
@@ -212,7 +210,7 @@ void Tracker::Impl::fillInitWorkspace(internal::InitWorkspace* ws) {
   ws->object_model = has_object ? &object_model : nullptr;
   ws->hand_data = &active->input().handData();
   ws->object_data = has_object ? &active->input().objectData() : nullptr;
-  ws->camera = active_camera;
+  ws->camera = active->camera();
   ws->visibility_options = options.visibility;
   ws->data_self_overlap = active->input().data_self_overlap;
   ws->search_energy = init_search.get();
@@ -404,7 +402,7 @@ Status Tracker::Impl::initialiseStage(internal::InitWorkspace& ws, bool has_obje
     result->ms.initialize = msSince(t);
   }
   if (!initialised) {
-    ws.has_arm = internal::armCentroid(in, active_camera, &ws.arm_centroid) >= kMinArmSamples;
+    ws.has_arm = internal::armCentroid(in, active->camera(), &ws.arm_centroid) >= kMinArmSamples;
     ScenePose best;
     double best_val = 0;
     HOTRACK_RETURN_IF_ERROR(
@@ -430,7 +428,7 @@ Status Tracker::Impl::visibilityStage(internal::InitWorkspace& ws, TrackResult* 
   const internal::FrameInput& in = active->input();
   if (in.silhouette_px != nullptr) {
     inputs.silhouette_distance_px = in.silhouette_px;
-    inputs.silhouette_camera = active_camera;
+    inputs.silhouette_camera = active->camera();
   }
   result->ms.visibility += msSince(t);
   return Status();
@@ -547,7 +545,6 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& full_frame, TrackResult* r
       initialised ? std::optional<Eigen::Matrix3d>(previous.hand.rotation) : std::nullopt,
       has_object, classifier.get(), &result->ms));
   active = &frame_input;
-  active_camera = camera;
   const internal::FrameInput& in = frame_input.input();
   if (!in.mixtures.ok() && in.mixtures.code() != StatusCode::kNotFound) return in.mixtures;
   if (in.hand_switched) initialised = false;  // another candidate outscored it: start there
@@ -562,10 +559,7 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& full_frame, TrackResult* r
                                 .withContext("full-resolution input"));
     const internal::FrameInput& full = full_input.input();
     if (!full.mixtures.ok() && full.mixtures.code() != StatusCode::kNotFound) return full.mixtures;
-    if (full.has_hand) {
-      active = &full_input;
-      active_camera = options.camera;
-    }
+    if (full.has_hand) active = &full_input;
   }
   result->hand_data_gaussians = active->input().handData().size();
   result->object_data_gaussians = active->input().objectData().size();
