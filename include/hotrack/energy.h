@@ -63,30 +63,13 @@ struct TouchConstraint {
   double target_mm = 0;
 };
 
+/// How the tracker keeps the set T of E_c across frames (§7; TrackerOptions::touch).
 struct HOTRACK_EXPORT TouchOptions {
   /// δ_R / t_d: a contact is released when its Gaussians are farther apart than this times
   /// t_d; > 1 so contacts do not flicker (§7: "δ_R > t_d"). Default 1.25, range (1, 10].
   double release_factor = 1.25;
   /// ok, or an error naming the field ("touch.release_factor = 1: must be in (1, 10]").
   Status validate() const;
-};
-
-/// The set T of E_c, kept across frames (§7). Reuse one per tracker; it does not allocate once
-/// it has held its largest set (at most 5 fingertips × the object's Gaussians).
-class HOTRACK_EXPORT TouchSet {
- public:
-  /// Updates the set from the last pose: keeps each contact until its distance exceeds
-  /// release_factor · t_d, and adds (k, l, t_d = σ_k + σ_l) for every fingertip Gaussian k
-  /// closer than σ_k + σ_l to object Gaussian l. `object_gaussians` are in the camera frame (the
-  /// object model's order); nullptr with count 0 clears the set (no object).
-  Status update(const HandModel& hand_model, const HandKinematics& hand,
-                const IsotropicGaussian* object_gaussians, int object_count,
-                const TouchOptions& options = {});
-  void clear() { constraints_.clear(); }
-  const std::vector<TouchConstraint>& constraints() const { return constraints_; }
-
- private:
-  std::vector<TouchConstraint> constraints_;
 };
 
 /// Everything an energy reads that stays fixed while one frame is optimised. Non-owning: the
@@ -127,8 +110,7 @@ struct HOTRACK_EXPORT EnergyInputs {
 
 /// ∫ M_dh² + ∫ M_do² of the two data mixtures (either may be null), for
 /// EnergyInputs::data_self_overlap. Costs one data × data pass; compute it once per frame.
-HOTRACK_EXPORT double dataSelfOverlap(const DataMixture* hand_data,
-                                      const DataMixture* object_data);
+HOTRACK_EXPORT double dataSelfOverlap(const DataMixture* hand_data, const DataMixture* object_data);
 
 /// How the pair loops of E_a and E_s, and E_d's loop over data and hand Gaussians, are computed.
 enum class EnergyPrecision {
@@ -245,13 +227,13 @@ inline constexpr double kMaxEnergyWeight = 1e6;
 /// not (TrackerOptions::paper() has the paper's). Each must be finite and in
 /// [0, kMaxEnergyWeight] = [0, 10^6]; 0 leaves a term out.
 struct HOTRACK_EXPORT EnergyWeights {
-  double limits = 0.1;       ///< w_p (rad⁻²-scaled); [0, 10^6], default 0.1
-  double temporal = 0.1;     ///< w_t; [0, 10^6], default 0.1
+  double limits = 0.1;    ///< w_p (rad⁻²-scaled); [0, 10^6], default 0.1
+  double temporal = 0.1;  ///< w_t; [0, 10^6], default 0.1
   /// w_s; [0, 10^6], default 10⁻⁷ (the paper's 3·10⁻⁷ is relative to an E_a in mm³; E_a
   /// normalised by ∫M_d², EnergyOptions::normalize_alignment, leaves it three times too strong).
   double semantic = 1e-7;
-  double contact = 5e-7;     ///< w_c; [0, 10^6], default 5·10⁻⁷
-  double occlusion = 1.0;    ///< w_o; [0, 10^6], default 1.0
+  double contact = 5e-7;   ///< w_c; [0, 10^6], default 5·10⁻⁷
+  double occlusion = 1.0;  ///< w_o; [0, 10^6], default 1.0
   /// w_f of the object's silhouette term (kSilhouette, not in the paper), mm⁻²; [0, 10^6],
   /// default 0.002 (docs/accuracy.md).
   double silhouette = 0.002;
@@ -268,7 +250,6 @@ struct HOTRACK_EXPORT EnergyWeights {
   /// E_d).
   static EnergyWeights paper();
 };
-
 
 /// Which combination of terms.
 enum class EnergyKind {

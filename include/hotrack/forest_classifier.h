@@ -20,8 +20,8 @@
 #include <vector>
 
 #include "hotrack/export.h"
-#include "hotrack/hand_region.h"
 #include "hotrack/hand_model.h"
+#include "hotrack/hand_region.h"
 #include "hotrack/part_classifier.h"
 #include "hotrack/segmentation.h"
 #include "hotrack/status.h"
@@ -36,9 +36,6 @@ struct HOTRACK_EXPORT ForestClassifierOptions {
   /// Pick the part forest by the previous frame's hand rotation (§3); false: parts_any.htf for
   /// every frame (the ablation "without viewpoint selection"). Default true.
   bool viewpoint_selection = true;
-  /// The tracked hand. The forests are trained on right hands; a left hand is classified by
-  /// the mirrored forests. Default right.
-  HandSide hand_side = HandSide::kRight;
   /// Threads of the per-pixel traversal: 1 or 2, default 2 (the caller's and one worker).
   int threads = 2;
 
@@ -50,7 +47,6 @@ struct HOTRACK_EXPORT ForestClassifierOptions {
 /// <prefix>/share/hotrack/forest when it exists, else the source tree's models/forest.
 HOTRACK_EXPORT std::string defaultForestDirectory();
 
-
 /// What the forests see of a labelled frame (for training and evaluation): the tracker's depth
 /// cut with the object's pixels removed, as SegmentedFrame::handDepthMm() gives it at run time.
 /// depth_mm (width × height): the depth in mm where it is within [range.near_mm, range.far_mm]
@@ -58,8 +54,7 @@ HOTRACK_EXPORT std::string defaultForestDirectory();
 /// reading in range, else 0. `labels`: width × height PartLabel values. Returns the number of
 /// foreground pixels.
 HOTRACK_EXPORT int labelledForeground(const RgbdFrameView& frame, const std::uint8_t* labels,
-                                      const DepthRangeOptions& range,
-                                      std::vector<float>* depth_mm,
+                                      const DepthRangeOptions& range, std::vector<float>* depth_mm,
                                       std::vector<std::uint8_t>* object_mask);
 
 /// The two-layer forest classifier. Output per hand pixel: P(background), P(arm) from layer
@@ -68,10 +63,13 @@ HOTRACK_EXPORT int labelledForeground(const RgbdFrameView& frame, const std::uin
 /// probability 1.
 class HOTRACK_EXPORT ForestClassifier final : public PartClassifier, public HandLikelihood {
  public:
-  /// Loads the six forests. Errors name the file and what is wrong with it (missing,
-  /// truncated, corrupt, wrong version or endianness, the wrong layer or viewpoint).
+  /// Loads the six forests for a hand of `side`: the forests are trained on right hands, and a
+  /// left hand is classified by the mirrored forests (the tracker passes
+  /// TrackerOptions::hand_side). Errors name the file and what is wrong with it (missing,
+  /// truncated, corrupt, wrong version or endianness, the wrong layer or viewpoint), or an
+  /// invalid option or side.
   static Expected<std::unique_ptr<ForestClassifier>> load(
-      const ForestClassifierOptions& options = {});
+      const ForestClassifierOptions& options = {}, HandSide side = HandSide::kRight);
   ~ForestClassifier() override;
 
   /// Without a previous rotation (the first frame, after a loss) every viewpoint forest runs
@@ -87,6 +85,8 @@ class HOTRACK_EXPORT ForestClassifier final : public PartClassifier, public Hand
   /// Re-reads the forests for the other hand (a left hand uses mirrored features). On an error
   /// (the files are gone or damaged) the classifier keeps the forests it had.
   Status setHandSide(HandSide side);
+  /// The hand the forests are for (load's `side`, or the last successful setHandSide).
+  HandSide handSide() const;
 
   /// Forces the part forest: a viewpoint, or nullopt (default) for the automatic choice.
   /// For evaluation against the true viewpoint.

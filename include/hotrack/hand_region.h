@@ -39,6 +39,10 @@
 #include "hotrack/status.h"
 
 namespace hotrack {
+namespace internal {
+struct SegmentationAccess;  // private: the unchecked entry points (src/segmentation/unchecked.h)
+}  // namespace internal
+
 inline namespace HOTRACK_ABI_NAMESPACE {
 
 struct HOTRACK_EXPORT HandRegionOptions {
@@ -138,13 +142,13 @@ struct HOTRACK_EXPORT HandRegion {
   double near_mm = 0, far_mm = 0;
   /// The bounding box of the kept pixels (without margin).
   PixelRect box;
-  int hand_pixels = 0;    ///< kept hand (and arm) pixels
-  int object_pixels = 0;  ///< kept object pixels
-  int dropped_pixels = 0; ///< foreground pixels dropped (torso, table, clutter, walls)
-  int components = 0;     ///< depth-connected components of the foreground
-  int candidates = 0;     ///< of them, candidates scored
-  bool from_hint = false; ///< the hint's component was taken
-  double score = 0;       ///< the chosen candidate's score (higher is better; 0 with a hint)
+  int hand_pixels = 0;     ///< kept hand (and arm) pixels
+  int object_pixels = 0;   ///< kept object pixels
+  int dropped_pixels = 0;  ///< foreground pixels dropped (torso, table, clutter, walls)
+  int components = 0;      ///< depth-connected components of the foreground
+  int candidates = 0;      ///< of them, candidates scored
+  bool from_hint = false;  ///< the hint's component was taken
+  double score = 0;        ///< the chosen candidate's score (higher is better; 0 with a hint)
   /// Object-coloured area within a hand length of the chosen frame-alone candidate's extremity,
   /// mm²: the hand holds or touches the object (held_object_bonus). 0 with a hint and under
   /// min_object_area_mm2.
@@ -187,37 +191,45 @@ class HOTRACK_EXPORT HandRegionFinder {
   /// are not kept (object_mask, when not null, is zeroed with object_depth_mm). When no hand is
   /// found everything is zeroed and region->found is false. Errors (nothing changed): invalid
   /// options, camera or hint, null images, a roi outside the camera's image.
-  Status find(const CameraIntrinsics& camera, const PixelRect& roi, const HandRegionOptions& options,
-              const HandRegionHint& hint, float* hand_depth_mm, float* object_depth_mm,
-              std::uint8_t* object_mask, HandRegion* region);
+  Status find(const CameraIntrinsics& camera, const PixelRect& roi,
+              const HandRegionOptions& options, const HandRegionHint& hint, float* hand_depth_mm,
+              float* object_depth_mm, std::uint8_t* object_mask, HandRegion* region);
 
  private:
+  friend struct internal::SegmentationAccess;
+  // find() without validating the options and the camera, for a caller that has
+  // (segmentation/unchecked.h); find() validates, then calls it. `region` is not null.
+  Status findUnchecked(const CameraIntrinsics& camera, const PixelRect& roi,
+                       const HandRegionOptions& options, const HandRegionHint& hint,
+                       float* hand_depth_mm, float* object_depth_mm, std::uint8_t* object_mask,
+                       HandRegion* region);
+
   HandLikelihood* likelihood_ = nullptr;
   std::vector<int> sample_xs_, sample_ys_;  // a candidate's sampled pixels (image coordinates)
   std::vector<float> sample_p_;
-  std::vector<float> roi_depth_;          // roi-relative foreground depth, mm, 0 none
-  std::vector<std::uint8_t> roi_hand_;    // roi-relative: 1 where a hand (not object) pixel
-  std::vector<std::int32_t> labels_;  // component per pixel (roi-relative), -1 none
+  std::vector<float> roi_depth_;        // roi-relative foreground depth, mm, 0 none
+  std::vector<std::uint8_t> roi_hand_;  // roi-relative: 1 where a hand (not object) pixel
+  std::vector<std::int32_t> labels_;    // component per pixel (roi-relative), -1 none
   std::vector<std::int32_t> queue_;
-  std::vector<float> walk_mm_;        // geodesic distance from the arm's roots, mm
+  std::vector<float> walk_mm_;  // geodesic distance from the arm's roots, mm
   struct Component {
     int pixels = 0;
-    double area_mm2 = 0;     // of its hand (not object) pixels
-    float near_mm = 0;       // nearest depth
-    double hint_dist2 = 0;   // squared distance of the nearest pixel to the hint, mm²
-    bool is_hand = false;    // chosen as (a piece of) the hand
+    double area_mm2 = 0;    // of its hand (not object) pixels
+    float near_mm = 0;      // nearest depth
+    double hint_dist2 = 0;  // squared distance of the nearest pixel to the hint, mm²
+    bool is_hand = false;   // chosen as (a piece of) the hand
   };
   std::vector<Component> components_;
   std::vector<int> order_;
   std::vector<std::int32_t> object_labels_;  // object-coloured component per pixel, -1 none
   struct ObjectComponent {
     double area_mm2 = 0;
-    double hint_dist2 = 0;  // squared distance of its nearest pixel to the object hint, mm²
+    double hint_dist2 = 0;    // squared distance of its nearest pixel to the object hint, mm²
     double centre_dist2 = 0;  // squared distance of its nearest pixel to the hand's centre, mm²
-    bool held = false;      // it reaches into the ball around the hand
+    bool held = false;        // it reaches into the ball around the hand
   };
   std::vector<ObjectComponent> object_components_;
-  std::vector<std::uint8_t> object_kept_;   // per object component
+  std::vector<std::uint8_t> object_kept_;  // per object component
 };
 
 /// Per-pixel classes of what the input stage made of a frame, for looking at and for tests.

@@ -18,6 +18,10 @@
 #include "hotrack/status.h"
 
 namespace hotrack {
+namespace internal {
+struct GmmAccess;  // private: the unchecked entry points (src/gmm/unchecked.h)
+}  // namespace internal
+
 inline namespace HOTRACK_ABI_NAMESPACE {
 
 struct HOTRACK_EXPORT InputOptions {
@@ -77,6 +81,12 @@ class HOTRACK_EXPORT InputPipeline {
   const DataMixture& objectMixture() const { return object_; }  ///< M_do
 
  private:
+  friend struct internal::GmmAccess;
+  // segment() without validating its options, camera and frame, for a caller that has
+  // (gmm/unchecked.h); segment() validates, then calls it.
+  Status segmentUnchecked(const RgbdFrameView& frame, const CameraIntrinsics& camera,
+                          const InputOptions& options, const HandRegionHint& hint);
+
   SegmentedFrame segmented_;
   HandRegionFinder finder_;
   HandRegion region_;

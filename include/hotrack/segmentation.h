@@ -14,6 +14,10 @@
 #include "hotrack/status.h"
 
 namespace hotrack {
+namespace internal {
+struct SegmentationAccess;  // private: the unchecked entry points (src/segmentation/unchecked.h)
+}  // namespace internal
+
 inline namespace HOTRACK_ABI_NAMESPACE {
 
 struct CameraIntrinsics;
@@ -200,6 +204,21 @@ class HOTRACK_EXPORT SegmentedFrame {
   int droppedPixelCount() const { return dropped_pixels_; }
 
  private:
+  friend struct internal::SegmentationAccess;
+  // compute() with plane options and keepHandRegion() without validating their options, camera
+  // and frame, for a caller that has (segmentation/unchecked.h); the public ones validate, then
+  // call these.
+  Status computeUnchecked(const RgbdFrameView& frame, const DepthRangeOptions& depth_options,
+                          const ObjectSegmentationOptions& object_options,
+                          const SupportPlaneOptions& plane_options);
+  Status keepHandRegionUnchecked(HandRegionFinder& finder, const CameraIntrinsics& camera,
+                                 const HandRegionOptions& options, const HandRegionHint& hint,
+                                 HandRegion* region);
+  // The depth cut, the region of interest and the object's pixels, on a cleared frame.
+  Status cut(const RgbdFrameView& frame, const DepthRangeOptions& depth_options,
+             const ObjectSegmentationOptions& object_options);
+  // The supporting plane's removal after cut() (support_plane.cc).
+  void removePlane(const SupportPlaneOptions& plane_options);
   void resize(int width, int height);
   void clearRoi();
   // roi_ = the box [x_min, x_max] × [y_min, y_max] grown by margin_px, clipped to the image.

@@ -97,7 +97,8 @@ struct HOTRACK_EXPORT TrackerOptions {
   /// 640×480) and its buffers. Default true.
   bool full_resolution_init = true;
   /// The hand tracked, when no model is set with setHandModel: the default model of this side
-  /// and scale (scale in [0.3, 3], default 1).
+  /// and scale (scale in [0.3, 3], default 1). The side is also the forests' (part_classifier
+  /// kForest): the one place it is set.
   HandSide hand_side = HandSide::kRight;
   double hand_scale = 1.0;
   InputOptions input;            ///< depth cut, table plane, object colours, quadtree
@@ -107,7 +108,7 @@ struct HOTRACK_EXPORT TrackerOptions {
   EnergyWeights weights;
   /// r_max, precision, β, normalisation: EnergyOptions' defaults.
   EnergyOptions energy;
-  TouchOptions touch;            ///< δ_R of the contact set (§7)
+  TouchOptions touch;  ///< δ_R of the contact set (§7)
   /// Per proposal (and, with init's iteration counts, the initialisation's): default
   /// trackerOptimizerDefaults(), 10 L-BFGS evaluations.
   OptimizerOptions optimizer;
@@ -153,8 +154,8 @@ struct HOTRACK_EXPORT TrackerOptions {
   /// 0 to 10, default 1.
   double recheck_margin = 1.0;
   /// The part classifier create() makes: kForest (default) loads the shipped forests (§3) with
-  /// `forest` (its hand_side is taken from hand_side above); kNone makes none (E_s then has no
-  /// labels unless setPartClassifier gives a classifier, e.g. the oracle).
+  /// `forest`, for the hand of hand_side above (ForestClassifier::load's side); kNone makes none
+  /// (E_s then has no labels unless setPartClassifier gives a classifier, e.g. the oracle).
   PartClassifierChoice part_classifier = PartClassifierChoice::kForest;
   ForestClassifierOptions forest;
   /// The object create() fits (ObjectModel::fromShape with the default fit): shape kNone
@@ -208,7 +209,7 @@ struct ProposalEnergies {
   double silhouette = 0;       ///< E_f (EnergyTermKind::kSilhouette), unweighted like the others
   double hand_silhouette = 0;  ///< E_fh (EnergyTermKind::kHandSilhouette)
   double coverage = 0;         ///< E_d (EnergyTermKind::kCoverage)
-  int evaluations = 0;  ///< energy evaluations the optimiser made
+  int evaluations = 0;         ///< energy evaluations the optimiser made
 };
 
 /// Milliseconds spent in each stage of track(), wall clock.
@@ -248,8 +249,8 @@ std::array<Eigen::Vector3d, N> zeroPoints() {
 /// The outcome of one track() call. Reuse one object: its storage is fixed size.
 struct HOTRACK_EXPORT TrackResult {
   TrackStatus status = TrackStatus::kNoHand;
-  std::int64_t frame_index = -1;  ///< RgbdFrameView::index of the frame
-  HandPose hand;                  ///< the 26 hand parameters
+  std::int64_t frame_index = -1;                   ///< RgbdFrameView::index of the frame
+  HandPose hand;                                   ///< the 26 hand parameters
   std::array<double, kHandNumDofs> hand_params{};  ///< hand.toVector()
   /// Camera frame, mm; zero before the first tracked frame (Eigen's vectors do not zero
   /// themselves: `{}` alone left them undefined).
@@ -257,9 +258,9 @@ struct HOTRACK_EXPORT TrackResult {
   /// Thumb … little, camera frame, mm; zero likewise.
   std::array<Eigen::Vector3d, kHandNumFingers> fingertips = zeroPoints<kHandNumFingers>();
   bool has_object = false;
-  RigidPose object;  ///< cam_from_object
+  RigidPose object;                                         ///< cam_from_object
   std::array<std::optional<Eigen::Vector3d>, 3> corners{};  ///< c0–c2 (sequence-format.md)
-  int chosen_proposal = 0;  ///< 0 = E_align, 1 = E_label
+  int chosen_proposal = 0;                                  ///< 0 = E_align, 1 = E_label
   std::array<ProposalEnergies, 2> proposals{};
   /// The cosine similarity of data and model at the chosen pose, [0, 1] (lost_confidence).
   double confidence = 0;

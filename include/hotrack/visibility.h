@@ -29,6 +29,10 @@
 #include "hotrack/status.h"
 
 namespace hotrack {
+namespace internal {
+struct GmmAccess;  // private: the unchecked entry points (src/gmm/unchecked.h)
+}  // namespace internal
+
 inline namespace HOTRACK_ABI_NAMESPACE {
 
 /// What occludes a hand Gaussian in f̂_i.
@@ -73,6 +77,13 @@ class HOTRACK_EXPORT VisibilityMap {
   int mapHeight() const { return height_; }
 
  private:
+  friend struct internal::GmmAccess;
+  // compute() without validating its options and camera, for a caller that has
+  // (gmm/unchecked.h); compute() validates, then calls it.
+  Status computeUnchecked(const CameraIntrinsics& camera, const IsotropicGaussian* hand,
+                          int hand_count, const IsotropicGaussian* object, int object_count,
+                          const VisibilityOptions& options);
+
   int width_ = 0;
   int height_ = 0;
   int hand_count_ = 0;

@@ -7,7 +7,7 @@ the standard library only: it runs the project's CMake build (the library and th
 nothing else), stages `cmake --install --component python`, and zips the wheel itself.
 
 The wheel holds hotrack/ (the pure-Python files, the extension _hotrack with RPATH $ORIGIN
-first), a copy of the shared library (its SONAME, libhotrack.so.0.2) beside the extension, the shipped forests in
+first), a copy of the shared library (its SONAME, libhotrack.so.0.3) beside the extension, the shipped forests in
 hotrack/forest (which hotrack/__init__.py hands to the library through HOTRACK_FOREST_DIR), and
 the licence. It is built for this interpreter and the Debian libraries it links (OpenCV,
 Highway): a linux_<arch> wheel, not a portable manylinux one.
@@ -213,7 +213,7 @@ def _wheel_files(build_dir, stage):
 
 
 def _is_soname(lib_dir, name):
-    """libhotrack.so.<ABI>: the symlink named as the SONAME (libhotrack.so.0.2 before 1.0,
+    """libhotrack.so.<ABI>: the symlink named as the SONAME (libhotrack.so.0.3 before 1.0,
     libhotrack.so.<major> after) of the library libhotrack.so points at now, not the fully
     versioned file, the development link, or a link an older build left."""
     path = os.path.join(lib_dir, name)

@@ -623,12 +623,6 @@ class ForestClassifierOptions:
     @viewpoint_selection.setter
     def viewpoint_selection(self, value: bool) -> None: ...
     @property
-    def hand_side(self) -> HandSide:
-        """The tracked hand (the tracker sets it from TrackerOptions.hand_side)."""
-        ...
-    @hand_side.setter
-    def hand_side(self, value: HandSide) -> None: ...
-    @property
     def threads(self) -> int:
         """Threads of the per-pixel traversal: 1 or 2, default 2."""
         ...
@@ -3288,7 +3282,9 @@ class TrackerOptions:
     def camera(self, value: CameraIntrinsics) -> None: ...
     @property
     def hand_side(self) -> HandSide:
-        """The hand tracked when no model is set (the default model of this side)."""
+        """The hand tracked when no model is set (the default model of this side); also the
+        forests' side.
+        """
         ...
     @hand_side.setter
     def hand_side(self, value: HandSide) -> None: ...
@@ -3412,7 +3408,7 @@ class TrackerOptions:
     def part_classifier(self, value: PartClassifierChoice) -> None: ...
     @property
     def forest(self) -> ForestClassifierOptions:
-        """ForestClassifierOptions (its hand_side is taken from hand_side)."""
+        """ForestClassifierOptions (the forests are for the hand of hand_side)."""
         ...
     @forest.setter
     def forest(self, value: ForestClassifierOptions) -> None: ...
@@ -3715,8 +3711,14 @@ class VisibilityOptions:
 class ForestClassifier(PartClassifier):
     """The two-layer forest classifier (the tracker's default)."""
     @staticmethod
-    def load(options: ForestClassifierOptions = ...) -> ForestClassifier:
-        """Loads the six forests; errors name the file and what is wrong with it."""
+    def load(options: ForestClassifierOptions = ..., side: HandSide = ...) -> ForestClassifier:
+        """Loads the six forests for a hand of `side` (a left hand uses the mirrored forests);
+        errors name the file and what is wrong with it.
+        """
+        ...
+    @property
+    def hand_side(self) -> HandSide:
+        """The hand the forests are for (load's side)."""
         ...
 
 class OracleLabelClassifier(PartClassifier):

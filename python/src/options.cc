@@ -2,51 +2,52 @@
 // segmentation.h, hand_region.h, data_mixture.h, visibility.h, energy.h, optimizer.h,
 // forest_classifier.h, part_classifier.h). Every field is readable and writable by name;
 // nested structs are returned by reference, so `opts.weights.semantic = 1e-7` changes `opts`.
+#include <type_traits>
+
 #include "common.h"
 #include "fields.h"
 
-#include <type_traits>
-
 namespace hotrack_py {
 
-namespace {
-
-
-}  // namespace
+namespace {}  // namespace
 
 #define RW(field, doc) def_readwrite(#field, &T::field, doc)
 
 void bindOptions(py::module_& m) {
   // ---- enums ----
-  checkedEnum(py::enum_<hotrack::ProposalMode>(m, "ProposalMode",
-                                   "Which proposals run (§6). BOTH is the paper's method.")
-      .value("BOTH", hotrack::ProposalMode::kBoth, "E_align and E_label, selected by E_val")
-      .value("ALIGN_ONLY", hotrack::ProposalMode::kAlignOnly, "proposal 0 only")
-      .value("LABEL_ONLY", hotrack::ProposalMode::kLabelOnly, "proposal 1 only"));
-  checkedEnum(py::enum_<hotrack::PartClassifierChoice>(m, "PartClassifierChoice",
-                                           "Which part classifier Tracker.create makes.")
-      .value("FOREST", hotrack::PartClassifierChoice::kForest, "the shipped forests")
-      .value("NONE", hotrack::PartClassifierChoice::kNone, "none (or one set later)"));
-  checkedEnum(py::enum_<hotrack::OptimizerKind>(m, "OptimizerKind")
-      .value("GRADIENT_DESCENT", hotrack::OptimizerKind::kGradientDescent,
-             "the paper's, adaptive step length")
-      .value("LBFGS", hotrack::OptimizerKind::kLbfgs, "L-BFGS with an Armijo line search"));
-  checkedEnum(py::enum_<hotrack::ParameterScaling>(m, "ParameterScaling", "The metric of the parameters.")
-      .value("MODEL", hotrack::ParameterScaling::kModel,
-             "from the model's Jacobians at the start pose")
-      .value("LEVERS", hotrack::ParameterScaling::kLevers, "fixed levers"));
+  checkedEnum(
+      py::enum_<hotrack::ProposalMode>(m, "ProposalMode",
+                                       "Which proposals run (§6). BOTH is the paper's method.")
+          .value("BOTH", hotrack::ProposalMode::kBoth, "E_align and E_label, selected by E_val")
+          .value("ALIGN_ONLY", hotrack::ProposalMode::kAlignOnly, "proposal 0 only")
+          .value("LABEL_ONLY", hotrack::ProposalMode::kLabelOnly, "proposal 1 only"));
+  checkedEnum(py::enum_<hotrack::PartClassifierChoice>(
+                  m, "PartClassifierChoice", "Which part classifier Tracker.create makes.")
+                  .value("FOREST", hotrack::PartClassifierChoice::kForest, "the shipped forests")
+                  .value("NONE", hotrack::PartClassifierChoice::kNone, "none (or one set later)"));
+  checkedEnum(
+      py::enum_<hotrack::OptimizerKind>(m, "OptimizerKind")
+          .value("GRADIENT_DESCENT", hotrack::OptimizerKind::kGradientDescent,
+                 "the paper's, adaptive step length")
+          .value("LBFGS", hotrack::OptimizerKind::kLbfgs, "L-BFGS with an Armijo line search"));
+  checkedEnum(
+      py::enum_<hotrack::ParameterScaling>(m, "ParameterScaling", "The metric of the parameters.")
+          .value("MODEL", hotrack::ParameterScaling::kModel,
+                 "from the model's Jacobians at the start pose")
+          .value("LEVERS", hotrack::ParameterScaling::kLevers, "fixed levers"));
   checkedEnum(py::enum_<hotrack::EnergyPrecision>(m, "EnergyPrecision",
-                                      "How the pair loops of E_a and E_s are computed.")
-      .value("FAST", hotrack::EnergyPrecision::kFast, "single-precision SIMD kernels")
-      .value("REFERENCE", hotrack::EnergyPrecision::kReference, "plain double-precision loops"));
+                                                  "How the pair loops of E_a and E_s are computed.")
+                  .value("FAST", hotrack::EnergyPrecision::kFast, "single-precision SIMD kernels")
+                  .value("REFERENCE", hotrack::EnergyPrecision::kReference,
+                         "plain double-precision loops"));
   checkedEnum(py::enum_<hotrack::OcclusionPriorOccluders>(m, "OcclusionPriorOccluders",
-                                              "What occludes a hand Gaussian in f̂_i.")
-      .value("OBJECT", hotrack::OcclusionPriorOccluders::kObject)
-      .value("ALL", hotrack::OcclusionPriorOccluders::kAll));
-  checkedEnum(py::enum_<hotrack::DepthSpreadMeasure>(m, "DepthSpreadMeasure",
-                                         "What QuadtreeOptions.cluster_threshold measures.")
-      .value("STANDARD_DEVIATION", hotrack::DepthSpreadMeasure::kStandardDeviation)
-      .value("VARIANCE", hotrack::DepthSpreadMeasure::kVariance));
+                                                          "What occludes a hand Gaussian in f̂_i.")
+                  .value("OBJECT", hotrack::OcclusionPriorOccluders::kObject)
+                  .value("ALL", hotrack::OcclusionPriorOccluders::kAll));
+  checkedEnum(py::enum_<hotrack::DepthSpreadMeasure>(
+                  m, "DepthSpreadMeasure", "What QuadtreeOptions.cluster_threshold measures.")
+                  .value("STANDARD_DEVIATION", hotrack::DepthSpreadMeasure::kStandardDeviation)
+                  .value("VARIANCE", hotrack::DepthSpreadMeasure::kVariance));
 
   // ---- segmentation.h ----
   {
@@ -92,15 +93,16 @@ void bindOptions(py::module_& m) {
         auto c = py::array::ensure(color);
         if (!c || c.ndim() != 3) {
           PyErr_Clear();
-          throwInvalid("color: expected a 3-D numpy array of dtype uint8, shape (height, width, "
-                       "3), BGR");
+          throwInvalid(
+              "color: expected a 3-D numpy array of dtype uint8, shape (height, width, "
+              "3), BGR");
         }
         py::array_t<std::uint16_t> depth({c.shape(0), c.shape(1)});
         FrameArrays fa = frameFromArrays(depth, c, 1.0, 0.0, -1, nullptr);
         if (width <= 1 && height <= 1)
           return unwrap(hotrack::pickHsvRange(fa.view.color, x, y, options));
-        return unwrap(hotrack::pickHsvRange(fa.view.color, hotrack::PixelRect{x, y, width, height},
-                                            options));
+        return unwrap(
+            hotrack::pickHsvRange(fa.view.color, hotrack::PixelRect{x, y, width, height}, options));
       },
       py::arg("color"), py::arg("x"), py::arg("y"), py::arg("width") = 1, py::arg("height") = 1,
       py::arg("options") = hotrack::HsvPickOptions(),
@@ -304,10 +306,10 @@ void bindOptions(py::module_& m) {
     using T = hotrack::ForestClassifierOptions;
     py::class_<T> c(m, "ForestClassifierOptions", "The two-layer part forests (§3).");
     c.def(py::init<>())
-        .RW(model_dir, "A directory in the shipped layout; '' (default): "
-                       "default_forest_directory().")
+        .RW(model_dir,
+            "A directory in the shipped layout; '' (default): "
+            "default_forest_directory().")
         .RW(viewpoint_selection, "Pick the part forest by the previous rotation; default True.")
-        .RW(hand_side, "The tracked hand (the tracker sets it from TrackerOptions.hand_side).")
         .RW(threads, "Threads of the per-pixel traversal: 1 or 2, default 2.")
         .def("validate", [](const T& t) { check(t.validate()); });
     addCopy(c);
@@ -355,7 +357,9 @@ void bindOptions(py::module_& m) {
         "field by its dotted name; to_dict() lists them all.");
     c.def(py::init<>())
         .RW(camera, "The depth camera; required (CameraIntrinsics).")
-        .RW(hand_side, "The hand tracked when no model is set (the default model of this side).")
+        .RW(hand_side,
+            "The hand tracked when no model is set (the default model of this side); "
+            "also the forests' side.")
         .RW(hand_scale, "Its scale; [0.3, 3], default 1.")
         .RW(input, "InputOptions: depth cut, table plane, object colours, quadtree.")
         .RW(visibility, "VisibilityOptions: the occlusion map of f_i and f̂_i.")
@@ -382,7 +386,7 @@ void bindOptions(py::module_& m) {
             "that outscores the followed hand; frames, 0 (off, default) to 1000.")
         .RW(recheck_margin, "The score points the other candidate must win by; 0 to 10, 1.")
         .RW(part_classifier, "FOREST (default: the shipped forests) or NONE.")
-        .RW(forest, "ForestClassifierOptions (its hand_side is taken from hand_side).")
+        .RW(forest, "ForestClassifierOptions (the forests are for the hand of hand_side).")
         .RW(object,
             "ObjectShapeSpec of the object create() fits; shape NONE (default): hand alone.")
         .RW(estimate_hand_scale, "Estimate the hand's size from the data; default False.")

@@ -58,14 +58,15 @@ struct PyTableWriter {
 }  // namespace
 
 void bindTracker(py::module_& m) {
-  checkedEnum(py::enum_<hotrack::TrackStatus>(m, "TrackStatus", "What happened to a frame.")
-      .value("TRACKED", hotrack::TrackStatus::kTracked, "optimised from the last pose")
-      .value("INITIALIZED", hotrack::TrackStatus::kInitialized,
-             "the tracker (re)started on this frame from the frame alone")
-      .value("NO_HAND", hotrack::TrackStatus::kNoHand,
-             "no hand in view; the pose is the last one")
-      .value("LOST", hotrack::TrackStatus::kLost,
-             "tracked, but poorly explained for lost_frames frames: re-initialises next"));
+  checkedEnum(
+      py::enum_<hotrack::TrackStatus>(m, "TrackStatus", "What happened to a frame.")
+          .value("TRACKED", hotrack::TrackStatus::kTracked, "optimised from the last pose")
+          .value("INITIALIZED", hotrack::TrackStatus::kInitialized,
+                 "the tracker (re)started on this frame from the frame alone")
+          .value("NO_HAND", hotrack::TrackStatus::kNoHand,
+                 "no hand in view; the pose is the last one")
+          .value("LOST", hotrack::TrackStatus::kLost,
+                 "tracked, but poorly explained for lost_frames frames: re-initialises next"));
   m.def(
       "track_status_name",
       [](hotrack::TrackStatus s) { return std::string(hotrack::trackStatusName(s)); },
@@ -131,7 +132,8 @@ void bindTracker(py::module_& m) {
                     "The outcome of one track() call. Arrays are copies (float64, camera mm).");
     c.def_readonly("status", &T::status, "TrackStatus.")
         .def_property_readonly(
-            "status_name", [](const T& r) { return std::string(hotrack::trackStatusName(r.status)); },
+            "status_name",
+            [](const T& r) { return std::string(hotrack::trackStatusName(r.status)); },
             "'tracked', 'initialised', 'no_hand' or 'lost'.")
         .def_property_readonly("tracked", &isTracked,
                                "True when the frame has a pose (TRACKED, INITIALIZED or LOST), as "
@@ -162,7 +164,9 @@ void bindTracker(py::module_& m) {
         .def_readonly("chosen_proposal", &T::chosen_proposal, "0 = E_align, 1 = E_label.")
         .def_property_readonly(
             "proposals",
-            [](const T& r) { return py::make_tuple(py::cast(r.proposals[0]), py::cast(r.proposals[1])); },
+            [](const T& r) {
+              return py::make_tuple(py::cast(r.proposals[0]), py::cast(r.proposals[1]));
+            },
             "(ProposalEnergies of proposal 0, of proposal 1).")
         .def_property_readonly(
             "energies",
@@ -187,7 +191,8 @@ void bindTracker(py::module_& m) {
         .def_readonly("hand_scale_frozen", &T::hand_scale_frozen)
         .def_readonly("ms", &T::ms, "StageTimes.")
         .def_property_readonly(
-            "stage_ms", [](const T& r) {
+            "stage_ms",
+            [](const T& r) {
               py::dict d;
               for (int i = 0; i < kNumStages; ++i)
                 d[hotrack::kStageNames[i]] = hotrack::stageTime(r.ms, i);
@@ -195,10 +200,11 @@ void bindTracker(py::module_& m) {
             },
             "{stage: ms}, STAGE_NAMES order.")
         .def("__repr__", [](const T& r) {
-          return py::str("TrackResult(frame_index={}, status={}, confidence={:.3f}, "
-                         "has_object={}, total_ms={:.2f})")
-              .format(r.frame_index, hotrack::trackStatusName(r.status), r.confidence,
-                      r.has_object, r.ms.total);
+          return py::str(
+                     "TrackResult(frame_index={}, status={}, confidence={:.3f}, "
+                     "has_object={}, total_ms={:.2f})")
+              .format(r.frame_index, hotrack::trackStatusName(r.status), r.confidence, r.has_object,
+                      r.ms.total);
         });
   }
 
@@ -207,7 +213,8 @@ void bindTracker(py::module_& m) {
       m, "PartClassifier",
       "A per-pixel hand-part classifier (§3) for Tracker.set_part_classifier. One classifier "
       "serves one tracker (it is not thread-safe).")
-      .def_property_readonly("name", [](const hotrack::PartClassifier& c) { return std::string(c.name()); });
+      .def_property_readonly(
+          "name", [](const hotrack::PartClassifier& c) { return std::string(c.name()); });
   py::class_<hotrack::OracleLabelClassifier, hotrack::PartClassifier,
              std::shared_ptr<hotrack::OracleLabelClassifier>>(
       m, "OracleLabelClassifier",
@@ -227,13 +234,17 @@ void bindTracker(py::module_& m) {
       m, "ForestClassifier", "The two-layer forest classifier (the tracker's default).")
       .def_static(
           "load",
-          [](const hotrack::ForestClassifierOptions& options) {
+          [](const hotrack::ForestClassifierOptions& options, hotrack::HandSide side) {
             py::gil_scoped_release nogil;
             return std::shared_ptr<hotrack::ForestClassifier>(
-                unwrap(hotrack::ForestClassifier::load(options)));
+                unwrap(hotrack::ForestClassifier::load(options, side)));
           },
           py::arg("options") = hotrack::ForestClassifierOptions(),
-          "Loads the six forests; errors name the file and what is wrong with it.");
+          py::arg("side") = hotrack::HandSide::kRight,
+          "Loads the six forests for a hand of `side` (a left hand uses the mirrored forests); "
+          "errors name the file and what is wrong with it.")
+      .def_property_readonly("hand_side", &hotrack::ForestClassifier::handSide,
+                             "The hand the forests are for (load's side).");
 
   // ---- the tracker ----
   py::class_<PyTracker> tracker(
@@ -280,8 +291,8 @@ void bindTracker(py::module_& m) {
           [](PyTracker& t, const hotrack::RgbdFrame& frame) {
             if (frame.width() != t.camera.width || frame.height() != t.camera.height)
               throwInvalid("frame: " + std::to_string(frame.width()) + "x" +
-                           std::to_string(frame.height()) + " does not match the camera: " +
-                           std::to_string(t.camera.width) + "x" +
+                           std::to_string(frame.height()) +
+                           " does not match the camera: " + std::to_string(t.camera.width) + "x" +
                            std::to_string(t.camera.height) + " (width x height)");
             auto result = std::make_unique<hotrack::TrackResult>();
             const hotrack::Status status = locked(
@@ -330,8 +341,9 @@ void bindTracker(py::module_& m) {
               std::lock_guard<std::mutex> lock(g_classifier_mutex);
               auto it = g_classifier_owner.find(key);
               if (it != g_classifier_owner.end() && it->second != &t)
-                throwInvalid("set_part_classifier: this classifier serves another tracker (a "
-                             "classifier is not thread-safe: make one per tracker)");
+                throwInvalid(
+                    "set_part_classifier: this classifier serves another tracker (a "
+                    "classifier is not thread-safe: make one per tracker)");
               g_classifier_owner[key] = &t;
             }
             locked(t, [&](hotrack::Tracker& tr) { tr.setPartClassifier(classifier); });
@@ -349,7 +361,9 @@ void bindTracker(py::module_& m) {
           "The options it was created with (a copy).")
       .def_property_readonly(
           "hand_model",
-          [](PyTracker& t) { return locked(t, [](hotrack::Tracker& tr) { return tr.handModel(); }); },
+          [](PyTracker& t) {
+            return locked(t, [](hotrack::Tracker& tr) { return tr.handModel(); });
+          },
           "The hand model in use (its scale moves with estimate_hand_scale).")
       .def_property_readonly(
           "object_model",
@@ -357,8 +371,9 @@ void bindTracker(py::module_& m) {
             return locked(t, [](hotrack::Tracker& tr) { return tr.objectModel(); });
           },
           "The object model in use (empty: hand only).")
-      .def_property_readonly("camera", [](PyTracker& t) { return t.camera; },
-                             "The camera whose frames track() takes.");
+      .def_property_readonly(
+          "camera", [](PyTracker& t) { return t.camera; },
+          "The camera whose frames track() takes.");
   tracker.def_property_readonly(
       "working_camera",
       [](PyTracker& t) {

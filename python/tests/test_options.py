@@ -78,6 +78,17 @@ def test_expected_fields_are_there():
         assert p in names, p
 
 
+def test_hand_side_is_one_field():
+    names = {p for p, _ in _walk(hotrack.TrackerOptions())}
+    assert "hand_side" in names
+    assert "forest.hand_side" not in names  # the forests take TrackerOptions.hand_side
+    assert not hasattr(hotrack.ForestClassifierOptions(), "hand_side")
+    left = hotrack.ForestClassifier.load(hotrack.ForestClassifierOptions(),
+                                         side=hotrack.HandSide.LEFT)
+    assert left.hand_side == hotrack.HandSide.LEFT
+    assert hotrack.ForestClassifier.load().hand_side == hotrack.HandSide.RIGHT
+
+
 def test_nested_structs_are_references():
     opts = hotrack.TrackerOptions()
     opts.weights.semantic = 2e-7

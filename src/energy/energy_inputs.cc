@@ -3,8 +3,8 @@
 #include <cmath>
 #include <vector>
 
-#include "energy/energy_common.h"
 #include "core/option_check.h"
+#include "energy/energy_common.h"
 #include "energy/pair_kernels.h"
 #include "energy/posed_scene.h"
 #include "energy/self_overlap.h"
@@ -19,8 +19,7 @@ Status ScenePose::applyIncrement(const double* delta) {
   if (delta == nullptr) return invalidArgument("ScenePose::applyIncrement: delta is null");
   for (int i = 0; i < kSceneNumParams; ++i) {
     if (!std::isfinite(delta[i])) {
-      return fieldError("delta[" + std::to_string(i) + "]", delta[i],
-                                                "must be finite");
+      return fieldError("delta[" + std::to_string(i) + "]", delta[i], "must be finite");
     }
   }
   HOTRACK_RETURN_IF_ERROR(hand.applyIncrement(delta));
@@ -52,9 +51,8 @@ Status checkFactors(const float* values, int count, const char* name) {
   if (values == nullptr) return Status();
   for (int i = 0; i < count; ++i) {
     if (!(values[i] >= 0.0f && values[i] <= 1.0f)) {
-      return fieldError(std::string("energy inputs: ") + name + "[" +
-                                                    std::to_string(i) + "]",
-                                                values[i], "must be in [0, 1]");
+      return fieldError(std::string("energy inputs: ") + name + "[" + std::to_string(i) + "]",
+                        values[i], "must be in [0, 1]");
     }
   }
   return Status();
@@ -79,8 +77,7 @@ Status EnergyInputs::validate() const {
       (object_model == nullptr || object_model->empty()) ? 0 : object_model->gaussianCount();
   HOTRACK_RETURN_IF_ERROR(checkFactors(hand_visibility, kHandNumGaussians, "hand_visibility"));
   HOTRACK_RETURN_IF_ERROR(checkFactors(object_visibility, object_count, "object_visibility"));
-  HOTRACK_RETURN_IF_ERROR(
-      checkFactors(occlusion_weights, kHandNumGaussians, "occlusion_weights"));
+  HOTRACK_RETURN_IF_ERROR(checkFactors(occlusion_weights, kHandNumGaussians, "occlusion_weights"));
   if (!previous.finite()) return invalidArgument("energy inputs: previous pose is not finite");
   if (!before_previous.finite()) {
     return invalidArgument("energy inputs: before_previous pose is not finite");
@@ -141,13 +138,11 @@ EnergyWeights EnergyWeights::paper() {
 }
 
 Status EnergyOptions::validate() const {
-  if (!(std::isfinite(semantic_cutoff_mm) && semantic_cutoff_mm > 0 &&
-        semantic_cutoff_mm <= 1e5)) {
+  if (!(std::isfinite(semantic_cutoff_mm) && semantic_cutoff_mm > 0 && semantic_cutoff_mm <= 1e5)) {
     return fieldError("energy.semantic_cutoff_mm", semantic_cutoff_mm, "must be > 0, at most 1e5");
   }
   if (!(self_overlap_weight >= 0.0 && self_overlap_weight <= 1.0)) {
-    return fieldError("energy.self_overlap_weight", self_overlap_weight,
-                                              "must be in [0, 1]");
+    return fieldError("energy.self_overlap_weight", self_overlap_weight, "must be in [0, 1]");
   }
   if (!(object_self_overlap_weight == -1.0 ||
         (object_self_overlap_weight >= 0.0 && object_self_overlap_weight <= 1.0))) {
@@ -186,48 +181,6 @@ Status EnergyWeights::validate() const {
 Status TouchOptions::validate() const {
   if (!(release_factor > 1.0 && release_factor <= 10.0)) {
     return fieldError("touch.release_factor", release_factor, "must be in (1, 10]");
-  }
-  return Status();
-}
-
-Status TouchSet::update(const HandModel& hand_model, const HandKinematics& hand,
-                        const IsotropicGaussian* object_gaussians, int object_count,
-                        const TouchOptions& options) {
-  HOTRACK_RETURN_IF_ERROR(options.validate());
-  if (object_count < 0 || (object_count > 0 && object_gaussians == nullptr)) {
-    return invalidArgument("TouchSet::update: object_count = " + std::to_string(object_count) +
-                           " with " + (object_gaussians ? "a" : "no") + " Gaussian list");
-  }
-  if (object_count == 0) {
-    constraints_.clear();
-    return Status();
-  }
-  auto distance = [&](int k, int l) {
-    return (hand.gaussians[std::size_t(k)].mean - object_gaussians[l].mean).norm();
-  };
-  // Keep a contact until it is released past δ_R = release_factor · t_d.
-  std::size_t kept = 0;
-  for (const TouchConstraint& c : constraints_) {
-    if (c.object_gaussian < object_count &&
-        distance(c.hand_gaussian, c.object_gaussian) <= options.release_factor * c.target_mm) {
-      constraints_[kept++] = c;
-    }
-  }
-  constraints_.resize(kept);
-  // At most one touch per fingertip and object Gaussian: reserving that once keeps a frame
-  // that touches more than any before it from allocating (TrackerSteadyState).
-  constraints_.reserve(std::size_t(kHandNumFingers) * std::size_t(std::max(object_count, 0)));
-  for (int f = 0; f < kHandNumFingers; ++f) {
-    const int k = hand_model.fingertipGaussian(static_cast<HandFinger>(f));
-    const double sigma_k = hand.gaussians[std::size_t(k)].sigma;
-    for (int l = 0; l < object_count; ++l) {
-      const double t_d = sigma_k + object_gaussians[l].sigma;
-      if (distance(k, l) >= t_d) continue;
-      bool known = false;
-      for (std::size_t i = 0; i < kept && !known; ++i)
-        known = constraints_[i].hand_gaussian == k && constraints_[i].object_gaussian == l;
-      if (!known) constraints_.push_back({k, l, t_d});
-    }
   }
   return Status();
 }

@@ -11,11 +11,11 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "core/option_check.h"
 #include "forest/forest.h"
 #include "forest/forest_engine.h"
 #include "forest/forest_frame.h"
 #include "forest/forest_io.h"
-#include "core/option_check.h"
 
 #ifndef HOTRACK_INSTALLED_FOREST_DIR
 #define HOTRACK_INSTALLED_FOREST_DIR ""
@@ -102,6 +102,7 @@ std::string defaultForestDirectory() {
 
 struct ForestClassifier::Impl {
   ForestClassifierOptions options;
+  HandSide side = HandSide::kRight;
   internal::ForestEngine hand_arm;
   std::array<internal::ForestEngine, 5> parts;
   std::optional<HandViewpoint> forced;
@@ -111,12 +112,12 @@ struct ForestClassifier::Impl {
   internal::ProbeFrame forearm;
 
   // Per-frame scratch, reused.
-  std::vector<std::int32_t> xs, ys;          // foreground pixels
-  std::vector<float> layer1;                 // n × 3
-  std::vector<float> likelihood;             // handProbability's layer one, count × 3
+  std::vector<std::int32_t> xs, ys;  // foreground pixels
+  std::vector<float> layer1;         // n × 3
+  std::vector<float> likelihood;     // handProbability's layer one, count × 3
   std::vector<std::int32_t> hand_xs, hand_ys;
-  std::vector<int> hand_index;               // into xs of each hand pixel
-  std::vector<float> layer2, candidate;      // m × 7
+  std::vector<int> hand_index;           // into xs of each hand pixel
+  std::vector<float> layer2, candidate;  // m × 7
 
   int choosePartForest(const PartClassifierInput& input, const Eigen::Vector3d& centre);
   internal::ProbeFrame forearmFrame(const internal::ForearmCentroids& centroids,
@@ -159,7 +160,7 @@ int ForestClassifier::Impl::choosePartForest(const PartClassifierInput& input,
   if (forced) return static_cast<int>(*forced);
   if (!options.viewpoint_selection) return kAnySlot;
   if (input.previous_hand_rotation) {
-    return static_cast<int>(viewpointOf(*input.previous_hand_rotation, centre, options.hand_side));
+    return static_cast<int>(viewpointOf(*input.previous_hand_rotation, centre, side));
   }
   return -1;  // unknown: try all four
 }
@@ -168,8 +169,10 @@ ForestClassifier::ForestClassifier(std::unique_ptr<Impl> impl) : impl_(std::move
 ForestClassifier::~ForestClassifier() = default;
 
 Expected<std::unique_ptr<ForestClassifier>> ForestClassifier::load(
-    const ForestClassifierOptions& options) {
+    const ForestClassifierOptions& options, HandSide side) {
   HOTRACK_RETURN_IF_ERROR(options.validate());
+  if (side != HandSide::kLeft && side != HandSide::kRight)
+    return invalidArgument("forest: unknown hand side " + std::to_string(static_cast<int>(side)));
   const std::filesystem::path dir =
       options.model_dir.empty() ? defaultForestDirectory() : options.model_dir;
   std::error_code ec;
@@ -180,7 +183,8 @@ Expected<std::unique_ptr<ForestClassifier>> ForestClassifier::load(
   }
   auto impl = std::make_unique<Impl>();
   impl->options = options;
-  const bool mirrored = options.hand_side == HandSide::kLeft;
+  impl->side = side;
+  const bool mirrored = side == HandSide::kLeft;
   internal::ForestInferenceOptions run_options;
   run_options.threads = options.threads;
   auto runner = internal::ForestRunner::create(run_options);
@@ -189,12 +193,12 @@ Expected<std::unique_ptr<ForestClassifier>> ForestClassifier::load(
   Expected<Forest> hand_arm =
       loadChecked(dir / "hand_arm.htf", ForestLayer::kHandArm, internal::kAnyViewpoint, mirrored);
   if (!hand_arm) return hand_arm.status();
-  HOTRACK_RETURN_IF_ERROR(impl->hand_arm.build(*hand_arm, shared_runner).withContext(
-      (dir / "hand_arm.htf").string()));
+  HOTRACK_RETURN_IF_ERROR(
+      impl->hand_arm.build(*hand_arm, shared_runner).withContext((dir / "hand_arm.htf").string()));
   for (int slot = 0; slot < 5; ++slot) {
     const int viewpoint = slot == kAnySlot ? internal::kAnyViewpoint : slot;
-    Expected<Forest> parts = loadChecked(dir / kPartFiles[slot], ForestLayer::kParts, viewpoint,
-                                         mirrored);
+    Expected<Forest> parts =
+        loadChecked(dir / kPartFiles[slot], ForestLayer::kParts, viewpoint, mirrored);
     if (!parts) return parts.status();
     HOTRACK_RETURN_IF_ERROR(impl->parts[std::size_t(slot)]
                                 .build(*parts, shared_runner)
@@ -204,11 +208,9 @@ Expected<std::unique_ptr<ForestClassifier>> ForestClassifier::load(
 }
 
 Status ForestClassifier::setHandSide(HandSide side) {
-  if (side == impl_->options.hand_side) return Status();
-  ForestClassifierOptions options = impl_->options;
-  options.hand_side = side;
-  auto other = load(options);
-  if (!other) return other.status().withContext("forest.hand_side");
+  if (side == impl_->side) return Status();
+  auto other = load(impl_->options, side);
+  if (!other) return other.status().withContext("forest: setHandSide");
   (*other)->impl_->forced = impl_->forced;
   std::swap(impl_, (*other)->impl_);
   return Status();
@@ -216,8 +218,9 @@ Status ForestClassifier::setHandSide(HandSide side) {
 
 Status ForestClassifier::handProbability(const float* depth_mm, const CameraIntrinsics& camera,
                                          const int* xs, const int* ys, int count, float* out) {
-  if (count < 0) return invalidArgument("forest hand probability: count " +
-                                        std::to_string(count) + " is negative");
+  if (count < 0)
+    return invalidArgument("forest hand probability: count " + std::to_string(count) +
+                           " is negative");
   if (count == 0) return Status();
   if (depth_mm == nullptr || xs == nullptr || ys == nullptr || out == nullptr)
     return invalidArgument("forest hand probability: a null depth, pixel or output pointer");
@@ -226,15 +229,20 @@ Status ForestClassifier::handProbability(const float* depth_mm, const CameraIntr
     if (xs[i] < 0 || ys[i] < 0 || xs[i] >= camera.width || ys[i] >= camera.height)
       return invalidArgument("forest hand probability: pixel (" + std::to_string(xs[i]) + ", " +
                              std::to_string(ys[i]) + ") is outside the " +
-                             std::to_string(camera.width) + "x" +
-                             std::to_string(camera.height) + " image");
+                             std::to_string(camera.width) + "x" + std::to_string(camera.height) +
+                             " image");
   }
   Impl& s = *impl_;
-  const ForestDepth depth{depth_mm, camera.width, camera.height, static_cast<float>(camera.fx),
-                          static_cast<float>(camera.fy), {}};
+  const ForestDepth depth{depth_mm,
+                          camera.width,
+                          camera.height,
+                          static_cast<float>(camera.fx),
+                          static_cast<float>(camera.fy),
+                          {}};
   s.likelihood.resize(std::size_t(count) * internal::kHandArmClasses);
   s.hand_arm.classify(depth, xs, ys, count, s.likelihood.data());
-  for (int i = 0; i < count; ++i) out[i] = s.likelihood[std::size_t(i) * internal::kHandArmClasses + 2];
+  for (int i = 0; i < count; ++i)
+    out[i] = s.likelihood[std::size_t(i) * internal::kHandArmClasses + 2];
   return Status();
 }
 
@@ -278,8 +286,12 @@ Status ForestClassifier::classify(const PartClassifierInput& input, PartHistogra
   if (n == 0) return Status();
   centre /= n;
 
-  const ForestDepth depth{depth_mm, width, height, static_cast<float>(input.camera.fx),
-                          static_cast<float>(input.camera.fy), {}};
+  const ForestDepth depth{depth_mm,
+                          width,
+                          height,
+                          static_cast<float>(input.camera.fx),
+                          static_cast<float>(input.camera.fy),
+                          {}};
   s.layer1.resize(std::size_t(n) * internal::kHandArmClasses);
   s.last_visits += s.hand_arm.classify(depth, s.xs.data(), s.ys.data(), n, s.layer1.data());
 
@@ -362,6 +374,7 @@ void ForestClassifier::forgetLastFrame() {
 long long ForestClassifier::lastVisits() const { return impl_->last_visits; }
 int ForestClassifier::lastPixels() const { return static_cast<int>(impl_->xs.size()); }
 const ForestClassifierOptions& ForestClassifier::options() const { return impl_->options; }
+HandSide ForestClassifier::handSide() const { return impl_->side; }
 
 }  // namespace HOTRACK_ABI_NAMESPACE
 }  // namespace hotrack

@@ -5,8 +5,9 @@
 #include <cmath>
 #include <string>
 
-#include "gmm/quadtree.h"
 #include "core/option_check.h"
+#include "gmm/quadtree.h"
+#include "gmm/unchecked.h"
 
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {
@@ -125,9 +126,25 @@ Status buildDataMixture(const DepthMmView& depth, const PixelRect& roi,
                         const PartHistogramView* histograms, std::uint8_t default_label,
                         DataMixture* mixture) {
   if (mixture == nullptr) return invalidArgument("buildDataMixture: mixture is null");
+  Status valid = options.validate();
+  if (valid.ok()) valid = camera.validate();
+  if (!valid.ok()) {
+    mixture->clear();
+    return valid;
+  }
+  return internal::buildDataMixtureUnchecked(depth, roi, camera, options, histograms, default_label,
+                                             mixture);
+}
+
+}  // namespace HOTRACK_ABI_NAMESPACE
+
+namespace internal {
+
+Status buildDataMixtureUnchecked(const DepthMmView& depth, const PixelRect& roi,
+                                 const CameraIntrinsics& camera, const QuadtreeOptions& options,
+                                 const PartHistogramView* histograms, std::uint8_t default_label,
+                                 DataMixture* mixture) {
   mixture->clear();
-  HOTRACK_RETURN_IF_ERROR(options.validate());
-  HOTRACK_RETURN_IF_ERROR(camera.validate());
   if (depth.data == nullptr || depth.width <= 0 || depth.height <= 0)
     return invalidArgument("depth map is empty (" + sizeText(depth.width, depth.height) + ")");
   if (depth.width != camera.width || depth.height != camera.height)
@@ -158,5 +175,5 @@ Status buildDataMixture(const DepthMmView& depth, const PixelRect& roi,
   return Status();
 }
 
-}  // namespace HOTRACK_ABI_NAMESPACE
+}  // namespace internal
 }  // namespace hotrack

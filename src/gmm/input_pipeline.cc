@@ -4,6 +4,8 @@
 #include <string>
 
 #include "core/option_check.h"
+#include "gmm/unchecked.h"
+#include "segmentation/unchecked.h"
 
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {
@@ -31,16 +33,29 @@ Status InputOptions::validate() const {
 
 Status InputPipeline::segment(const RgbdFrameView& frame, const CameraIntrinsics& camera,
                               const InputOptions& options, const HandRegionHint& hint) {
+  Status valid = options.validate();
+  if (valid.ok()) valid = camera.validate();
+  if (valid.ok()) valid = frame.validate(camera.width, camera.height);
+  if (!valid.ok()) {
+    segmented_ok_ = false;
+    region_ = HandRegion();
+    hand_.clear();
+    object_.clear();
+    return valid;
+  }
+  return segmentUnchecked(frame, camera, options, hint);
+}
+
+Status InputPipeline::segmentUnchecked(const RgbdFrameView& frame, const CameraIntrinsics& camera,
+                                       const InputOptions& options, const HandRegionHint& hint) {
   segmented_ok_ = false;
   region_ = HandRegion();
   hand_.clear();
   object_.clear();
-  HOTRACK_RETURN_IF_ERROR(options.validate());
-  HOTRACK_RETURN_IF_ERROR(camera.validate());
-  HOTRACK_RETURN_IF_ERROR(frame.validate(camera.width, camera.height));
-  HOTRACK_RETURN_IF_ERROR(segmented_.compute(frame, options.depth, options.object, options.plane));
-  HOTRACK_RETURN_IF_ERROR(
-      segmented_.keepHandRegion(finder_, camera, options.hand_region, hint, &region_));
+  HOTRACK_RETURN_IF_ERROR(internal::SegmentationAccess::compute(segmented_, frame, options.depth,
+                                                                options.object, options.plane));
+  HOTRACK_RETURN_IF_ERROR(internal::SegmentationAccess::keepHandRegion(
+      segmented_, finder_, camera, options.hand_region, hint, &region_));
   camera_ = camera;
   options_.depth = options.depth;  // the object colours are not needed after segmentation
   options_.quadtree = options.quadtree;
@@ -74,13 +89,15 @@ Status InputPipeline::buildMixtures(const PartHistogramView* histograms) {
     }
     hand_depth.data = filtered_hand_depth_.data();
   }
-  HOTRACK_RETURN_IF_ERROR(buildDataMixture(hand_depth, segmented_.roi(), camera_, options_.quadtree,
-                                           histograms, kDataLabelHand, &hand_)
+  // The options and camera were validated with the frame that segment() took.
+  HOTRACK_RETURN_IF_ERROR(internal::buildDataMixtureUnchecked(hand_depth, segmented_.roi(), camera_,
+                                                              options_.quadtree, histograms,
+                                                              kDataLabelHand, &hand_)
                               .withContext("hand mixture"));
   // §3: object pixels have object class probability 1, whatever the classifier says.
-  HOTRACK_RETURN_IF_ERROR(buildDataMixture(object_depth, segmented_.roi(), camera_,
-                                           options_.quadtree, nullptr,
-                                           static_cast<std::uint8_t>(PartLabel::kObject), &object_)
+  HOTRACK_RETURN_IF_ERROR(internal::buildDataMixtureUnchecked(
+                              object_depth, segmented_.roi(), camera_, options_.quadtree, nullptr,
+                              static_cast<std::uint8_t>(PartLabel::kObject), &object_)
                               .withContext("object mixture"));
   if (hand_.empty() && object_.empty())
     return notFound("no depth reading in [" + internal::numberText(options_.depth.near_mm) + ", " +
@@ -89,8 +106,7 @@ Status InputPipeline::buildMixtures(const PartHistogramView* histograms) {
   return Status();
 }
 
-Status InputPipeline::regionClasses(const RgbdFrameView& frame,
-                                    const PartHistogramView* histograms,
+Status InputPipeline::regionClasses(const RgbdFrameView& frame, const PartHistogramView* histograms,
                                     std::vector<std::uint8_t>* out) const {
   if (out == nullptr) return invalidArgument("regionClasses: the output is null");
   if (!segmented_ok_)
@@ -101,8 +117,8 @@ Status InputPipeline::regionClasses(const RgbdFrameView& frame,
       (histograms->data == nullptr || histograms->width != w || histograms->height != h))
     return invalidArgument("regionClasses: part histograms are " +
                            std::to_string(histograms->width) + "x" +
-                           std::to_string(histograms->height) + ", expected " +
-                           std::to_string(w) + "x" + std::to_string(h));
+                           std::to_string(histograms->height) + ", expected " + std::to_string(w) +
+                           "x" + std::to_string(h));
   out->assign(std::size_t(w) * std::size_t(h), std::uint8_t(InputRegionClass::kNone));
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {

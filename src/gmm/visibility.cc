@@ -111,11 +111,24 @@ Status checkGaussians(const IsotropicGaussian* g, int count, const char* name) {
 Status VisibilityMap::compute(const CameraIntrinsics& camera, const IsotropicGaussian* hand,
                               int hand_count, const IsotropicGaussian* object, int object_count,
                               const VisibilityOptions& options) {
+  Status valid = options.validate();
+  if (valid.ok()) valid = camera.validate();
+  if (!valid.ok()) {
+    visibility_.clear();
+    occlusion_weights_.clear();
+    hand_count_ = 0;
+    return valid;
+  }
+  return computeUnchecked(camera, hand, hand_count, object, object_count, options);
+}
+
+Status VisibilityMap::computeUnchecked(const CameraIntrinsics& camera,
+                                       const IsotropicGaussian* hand, int hand_count,
+                                       const IsotropicGaussian* object, int object_count,
+                                       const VisibilityOptions& options) {
   visibility_.clear();
   occlusion_weights_.clear();
   hand_count_ = 0;
-  HOTRACK_RETURN_IF_ERROR(options.validate());
-  HOTRACK_RETURN_IF_ERROR(camera.validate());
   HOTRACK_RETURN_IF_ERROR(checkGaussians(hand, hand_count, "hand"));
   HOTRACK_RETURN_IF_ERROR(checkGaussians(object, object_count, "object"));
   const CameraIntrinsics cam =

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "core/option_check.h"
+#include "segmentation/unchecked.h"
 
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {
@@ -28,9 +29,8 @@ constexpr double kMaxForearmWidthMm = 150.0;
 
 Status checkRange(const char* field, double value, double lo, double hi) {
   if (!(value >= lo && value <= hi))
-    return internal::fieldError(field, value,
-                                "must be " + internal::numberText(lo) + " to " +
-                                    internal::numberText(hi));
+    return internal::fieldError(
+        field, value, "must be " + internal::numberText(lo) + " to " + internal::numberText(hi));
   return Status();
 }
 
@@ -48,8 +48,7 @@ Status HandRegionOptions::validate() const {
   HOTRACK_RETURN_IF_ERROR(checkRange("hand_region.hint_reach_mm", hint_reach_mm, 1, 2000));
   HOTRACK_RETURN_IF_ERROR(
       checkRange("hand_region.min_object_area_mm2", min_object_area_mm2, 0, 1e6));
-  HOTRACK_RETURN_IF_ERROR(
-      checkRange("hand_region.held_object_bonus", held_object_bonus, 0, 10));
+  HOTRACK_RETURN_IF_ERROR(checkRange("hand_region.held_object_bonus", held_object_bonus, 0, 10));
   HOTRACK_RETURN_IF_ERROR(checkRange("hand_region.arm_bonus", arm_bonus, 0, 10));
   return internal::checkIntRange("hand_region.max_candidates", max_candidates, 1, 16);
 }
@@ -59,21 +58,35 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
                               float* hand_depth_mm, float* object_depth_mm,
                               std::uint8_t* object_mask, HandRegion* region) {
   if (region == nullptr) return invalidArgument("hand region: the output is null");
+  Status valid = options.validate();
+  if (valid.ok()) valid = camera.validate();
+  if (!valid.ok()) {
+    *region = HandRegion();
+    return valid;
+  }
+  return findUnchecked(camera, roi, options, hint, hand_depth_mm, object_depth_mm, object_mask,
+                       region);
+}
+
+Status HandRegionFinder::findUnchecked(const CameraIntrinsics& camera, const PixelRect& roi,
+                                       const HandRegionOptions& options, const HandRegionHint& hint,
+                                       float* hand_depth_mm, float* object_depth_mm,
+                                       std::uint8_t* object_mask, HandRegion* region) {
   *region = HandRegion();
-  HOTRACK_RETURN_IF_ERROR(options.validate());
-  HOTRACK_RETURN_IF_ERROR(camera.validate());
   if (!(hint.scale > 0.3 && hint.scale <= 3.0))
     return internal::fieldError("hand_region.hint.scale", hint.scale, "must be in (0.3, 3]");
   if (hint.has_centre && !(hint.centre_mm.allFinite() && hint.centre_mm.z() > 0))
-    return invalidArgument("hand region: the hint's centre is not finite or not in front of the "
-                           "camera");
-  if (hint.has_object_centre && !(hint.object_centre_mm.allFinite() && hint.object_centre_mm.z() > 0))
-    return invalidArgument("hand region: the hint's object centre is not finite or not in front "
-                           "of the camera");
+    return invalidArgument(
+        "hand region: the hint's centre is not finite or not in front of the "
+        "camera");
+  if (hint.has_object_centre &&
+      !(hint.object_centre_mm.allFinite() && hint.object_centre_mm.z() > 0))
+    return invalidArgument(
+        "hand region: the hint's object centre is not finite or not in front "
+        "of the camera");
   if (hint.excluded_centres_mm.size() > 8)
     return invalidArgument("hand region: the hint excludes " +
-                           std::to_string(hint.excluded_centres_mm.size()) +
-                           " centres, at most 8");
+                           std::to_string(hint.excluded_centres_mm.size()) + " centres, at most 8");
   for (const Eigen::Vector3d& c : hint.excluded_centres_mm)
     if (!c.allFinite()) return invalidArgument("hand region: an excluded centre is not finite");
   if (hand_depth_mm == nullptr || object_depth_mm == nullptr)
@@ -166,15 +179,16 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
     Component comp;
     comp.near_mm = std::numeric_limits<float>::max();
     comp.hint_dist2 = std::numeric_limits<double>::max();
-    flood(seed, static_cast<int>(components_.size()), labels_, [](std::size_t) { return true; },
-          [&](std::size_t i, float d) {
-            ++comp.pixels;
-            if (isHand(i)) comp.area_mm2 += double(d) * d * inv_fx * inv_fy;
-            comp.near_mm = std::min(comp.near_mm, d);
-            if (hint.has_centre)
-              comp.hint_dist2 =
-                  std::min(comp.hint_dist2, (point(i, d) - hint.centre_mm).squaredNorm());
-          });
+    flood(
+        seed, static_cast<int>(components_.size()), labels_, [](std::size_t) { return true; },
+        [&](std::size_t i, float d) {
+          ++comp.pixels;
+          if (isHand(i)) comp.area_mm2 += double(d) * d * inv_fx * inv_fy;
+          comp.near_mm = std::min(comp.near_mm, d);
+          if (hint.has_centre)
+            comp.hint_dist2 =
+                std::min(comp.hint_dist2, (point(i, d) - hint.centre_mm).squaredNorm());
+        });
     components_.push_back(comp);
   }
   region->components = static_cast<int>(components_.size());
@@ -228,9 +242,8 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
     order_.clear();
     for (int c = 0; c < int(components_.size()); ++c)
       if (components_[c].area_mm2 >= min_area) order_.push_back(c);
-    std::sort(order_.begin(), order_.end(), [&](int a, int b) {
-      return components_[a].near_mm < components_[b].near_mm;
-    });
+    std::sort(order_.begin(), order_.end(),
+              [&](int a, int b) { return components_[a].near_mm < components_[b].near_mm; });
     if (int(order_.size()) > options.max_candidates) order_.resize(options.max_candidates);
     std::fill_n(walk_mm_.begin(), n, -1.0f);
     double best_score = -std::numeric_limits<double>::max(), best_object_area = 0;
@@ -275,7 +288,8 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
             const float dj = depthAt(j);
             if (dj > slice_far || std::abs(dj - d) > jump) continue;
             const double lateral = px * ((dx != 0 && dy != 0) ? 1.41421356 : 1.0);
-            walk_mm_[j] = float(walk_mm_[i] + std::sqrt(lateral * lateral + double(dj - d) * (dj - d)));
+            walk_mm_[j] =
+                float(walk_mm_[i] + std::sqrt(lateral * lateral + double(dj - d) * (dj - d)));
             longest = std::max(longest, double(walk_mm_[j]));
             queue_[tail++] = static_cast<std::int32_t>(j);
           }
@@ -344,8 +358,8 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
       if (!sample_xs_.empty()) {
         sample_p_.resize(sample_xs_.size());
         const Status scored = likelihood_->handProbability(
-            hand_depth_mm, camera, sample_xs_.data(), sample_ys_.data(),
-            int(sample_xs_.size()), sample_p_.data());
+            hand_depth_mm, camera, sample_xs_.data(), sample_ys_.data(), int(sample_xs_.size()),
+            sample_p_.data());
         if (scored.ok()) {
           double mean = 0;
           for (float p : sample_p_) mean += double(p);
@@ -373,9 +387,9 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
     chosen = best_c;
     centre = best_centre;
     region->score = chosen >= 0 ? best_score : 0.0;
-    region->held_object_mm2 =
-        chosen >= 0 && best_object_area >= options.min_object_area_mm2 * s * s ? best_object_area
-                                                                               : 0.0;
+    region->held_object_mm2 = chosen >= 0 && best_object_area >= options.min_object_area_mm2 * s * s
+                                  ? best_object_area
+                                  : 0.0;
     if (chosen >= 0) components_[std::size_t(chosen)].is_hand = true;
   };
   if (chosen < 0) {
@@ -395,19 +409,20 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
     ObjectComponent comp;
     comp.hint_dist2 = std::numeric_limits<double>::max();
     comp.centre_dist2 = std::numeric_limits<double>::max();
-    flood(seed, static_cast<int>(object_components_.size()), object_labels_,
-          [&](std::size_t i) { return !isHand(i); },
-          [&](std::size_t i, float d) {
-            comp.area_mm2 += double(d) * d * inv_fx * inv_fy;
-            if (chosen >= 0) {
-              const double d2 = (point(i, d) - centre).squaredNorm();
-              comp.centre_dist2 = std::min(comp.centre_dist2, d2);
-              if (d2 <= keep_r2) comp.held = true;
-            }
-            if (hint.has_object_centre)
-              comp.hint_dist2 =
-                  std::min(comp.hint_dist2, (point(i, d) - hint.object_centre_mm).squaredNorm());
-          });
+    flood(
+        seed, static_cast<int>(object_components_.size()), object_labels_,
+        [&](std::size_t i) { return !isHand(i); },
+        [&](std::size_t i, float d) {
+          comp.area_mm2 += double(d) * d * inv_fx * inv_fy;
+          if (chosen >= 0) {
+            const double d2 = (point(i, d) - centre).squaredNorm();
+            comp.centre_dist2 = std::min(comp.centre_dist2, d2);
+            if (d2 <= keep_r2) comp.held = true;
+          }
+          if (hint.has_object_centre)
+            comp.hint_dist2 =
+                std::min(comp.hint_dist2, (point(i, d) - hint.object_centre_mm).squaredNorm());
+        });
     object_components_.push_back(comp);
   }
   object_kept_.assign(object_components_.size(), 0);
@@ -422,7 +437,8 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
         if (o.hint_dist2 <= reach2 &&
             (pick < 0 || o.hint_dist2 < object_components_[pick].hint_dist2))
           pick = c;
-      } else if (pick < 0 || (chosen >= 0 && o.centre_dist2 < object_components_[pick].centre_dist2) ||
+      } else if (pick < 0 ||
+                 (chosen >= 0 && o.centre_dist2 < object_components_[pick].centre_dist2) ||
                  (chosen < 0 && o.area_mm2 > object_components_[pick].area_mm2)) {
         pick = c;  // the nearest to the hand, else the largest
       }
@@ -453,8 +469,7 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
       const Component& comp = components_[std::size_t(l)];
       const double d2 = (point(i, d) - centre).squaredNorm();
       keep = h > 0 ? (d2 <= keep_r2 && d >= near && d <= far &&
-                      (comp.is_hand || d <= centre.z() ||
-                       comp.area_mm2 < min_area))
+                      (comp.is_hand || d <= centre.z() || comp.area_mm2 < min_area))
                    : d2 <= keep_r2;
     }
     if (!keep) {
@@ -479,8 +494,25 @@ Status HandRegionFinder::find(const CameraIntrinsics& camera, const PixelRect& r
 }
 
 Status SegmentedFrame::keepHandRegion(HandRegionFinder& finder, const CameraIntrinsics& camera,
-                                      const HandRegionOptions& options,
-                                      const HandRegionHint& hint, HandRegion* region) {
+                                      const HandRegionOptions& options, const HandRegionHint& hint,
+                                      HandRegion* region) {
+  if (region == nullptr) return invalidArgument("hand region: the output is null");
+  if (options.enabled) {  // the finder's options and camera; unused when it is off
+    Status valid = options.validate();
+    if (valid.ok()) valid = camera.validate();
+    if (!valid.ok()) {
+      *region = HandRegion();
+      clearRoi();
+      return valid;
+    }
+  }
+  return keepHandRegionUnchecked(finder, camera, options, hint, region);
+}
+
+Status SegmentedFrame::keepHandRegionUnchecked(HandRegionFinder& finder,
+                                               const CameraIntrinsics& camera,
+                                               const HandRegionOptions& options,
+                                               const HandRegionHint& hint, HandRegion* region) {
   if (region == nullptr) return invalidArgument("hand region: the output is null");
   dropped_pixels_ = 0;
   if (camera.width != width_ || camera.height != height_) {
@@ -497,8 +529,9 @@ Status SegmentedFrame::keepHandRegion(HandRegionFinder& finder, const CameraIntr
     region->box = roi_;
     return Status();
   }
-  const Status s = finder.find(camera, roi_, options, hint, hand_depth_.data(),
-                               object_depth_.data(), object_mask_.data(), region);
+  const Status s =
+      internal::SegmentationAccess::find(finder, camera, roi_, options, hint, hand_depth_.data(),
+                                         object_depth_.data(), object_mask_.data(), region);
   if (!s.ok()) {
     clearRoi();
     return s;

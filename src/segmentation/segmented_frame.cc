@@ -72,12 +72,46 @@ void SegmentedFrame::clearRoi() {
   dropped_pixels_ = 0;
 }
 
+namespace {
+
+// What compute() validates before its work: the options, then the frame.
+Status checkComputeInputs(const RgbdFrameView& frame, const DepthRangeOptions& depth_options,
+                          const ObjectSegmentationOptions& object_options) {
+  HOTRACK_RETURN_IF_ERROR(depth_options.validate());
+  HOTRACK_RETURN_IF_ERROR(object_options.validate());
+  return frame.validate();
+}
+
+}  // namespace
+
 Status SegmentedFrame::compute(const RgbdFrameView& frame, const DepthRangeOptions& depth_options,
                                const ObjectSegmentationOptions& object_options) {
   clearRoi();
-  HOTRACK_RETURN_IF_ERROR(depth_options.validate());
-  HOTRACK_RETURN_IF_ERROR(object_options.validate());
-  HOTRACK_RETURN_IF_ERROR(frame.validate());
+  HOTRACK_RETURN_IF_ERROR(checkComputeInputs(frame, depth_options, object_options));
+  return cut(frame, depth_options, object_options);
+}
+
+Status SegmentedFrame::compute(const RgbdFrameView& frame, const DepthRangeOptions& depth_options,
+                               const ObjectSegmentationOptions& object_options,
+                               const SupportPlaneOptions& plane_options) {
+  clearRoi();
+  HOTRACK_RETURN_IF_ERROR(plane_options.validate());
+  HOTRACK_RETURN_IF_ERROR(checkComputeInputs(frame, depth_options, object_options));
+  return computeUnchecked(frame, depth_options, object_options, plane_options);
+}
+
+Status SegmentedFrame::computeUnchecked(const RgbdFrameView& frame,
+                                        const DepthRangeOptions& depth_options,
+                                        const ObjectSegmentationOptions& object_options,
+                                        const SupportPlaneOptions& plane_options) {
+  clearRoi();
+  HOTRACK_RETURN_IF_ERROR(cut(frame, depth_options, object_options));
+  removePlane(plane_options);
+  return Status();
+}
+
+Status SegmentedFrame::cut(const RgbdFrameView& frame, const DepthRangeOptions& depth_options,
+                           const ObjectSegmentationOptions& object_options) {
   const bool segment_object = !object_options.colors.empty();
   if (segment_object && frame.color.empty())
     return invalidArgument("the frame has no colour image but object.colors has " +

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <cstdint>
 
+#include "core/option_check.h"
 #include "core/splitmix64.h"
 #include "hotrack/segmentation.h"
-#include "core/option_check.h"
 
 namespace hotrack {
 inline namespace HOTRACK_ABI_NAMESPACE {
@@ -41,19 +41,12 @@ Status SupportPlaneOptions::validate() const {
   return internal::checkIntRange("plane.iterations", iterations, 1, 10000);
 }
 
-Status SegmentedFrame::compute(const RgbdFrameView& frame, const DepthRangeOptions& depth_options,
-                               const ObjectSegmentationOptions& object_options,
-                               const SupportPlaneOptions& plane_options) {
-  plane_pixels_ = 0;
-  if (Status s = plane_options.validate(); !s.ok()) {
-    clearRoi();
-    return s;
-  }
-  HOTRACK_RETURN_IF_ERROR(compute(frame, depth_options, object_options));
-  if (!plane_options.enabled || roi_.empty()) return Status();
+// After cut(): plane_pixels_ is 0 (clearRoi).
+void SegmentedFrame::removePlane(const SupportPlaneOptions& plane_options) {
+  if (!plane_options.enabled || roi_.empty()) return;
   const int w = width_, h = height_;
   const double min_area = plane_options.min_area_fraction * double(w) * double(h);
-  if (hand_pixels_ < std::max(3.0, min_area)) return Status();
+  if (hand_pixels_ < std::max(3.0, min_area)) return;
   const PixelRect roi = roi_;
   const double tol = plane_options.tolerance_mm;
 
@@ -71,7 +64,7 @@ Status SegmentedFrame::compute(const RgbdFrameView& frame, const DepthRangeOptio
     }
   }
   const std::size_t n = plane_points_.size() / 3;
-  if (n < 30) return Status();
+  if (n < 30) return;
   const float* pts = plane_points_.data();
   auto countInliers = [&](const InversePlane& p) {
     std::size_t count = 0;
@@ -101,7 +94,7 @@ Status SegmentedFrame::compute(const RgbdFrameView& frame, const DepthRangeOptio
     const std::size_t count = countInliers(candidate);
     if (count > best_count) best_count = count, best = candidate;
   }
-  if (double(best_count) < plane_options.min_inlier_fraction * double(n)) return Status();
+  if (double(best_count) < plane_options.min_inlier_fraction * double(n)) return;
 
   // Least squares on the grid's inliers (centred, for conditioning).
   Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
@@ -139,7 +132,7 @@ Status SegmentedFrame::compute(const RgbdFrameView& frame, const DepthRangeOptio
   const double min_front = plane_options.min_front_fraction * double(w) * double(h);
   if (on < min_area || on < plane_options.min_inlier_fraction * hand_pixels_ || front < min_front ||
       behind > plane_options.max_behind_fraction * front)
-    return Status();
+    return;
 
   // Remove it, and shrink the region of interest to what is left. The test is repeated rather
   // than remembered in scratch_mask_: the next frame's object morphology reads that buffer, and
@@ -160,10 +153,9 @@ Status SegmentedFrame::compute(const RgbdFrameView& frame, const DepthRangeOptio
   plane_pixels_ = on;
   if (x_max < 0) {
     roi_ = PixelRect{};
-    return Status();
+    return;
   }
-  setRoiAround(x_min, x_max, y_min, y_max, depth_options.roi_margin_px);
-  return Status();
+  setRoiAround(x_min, x_max, y_min, y_max, margin_px_);
 }
 
 }  // namespace HOTRACK_ABI_NAMESPACE

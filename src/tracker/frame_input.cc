@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "gmm/unchecked.h"
 #include "hotrack/forest_classifier.h"
 #include "hotrack/visibility.h"
 #include "tracker/silhouette.h"
@@ -108,7 +109,8 @@ Status FrameInputStage::attempt(const HandRegionHint& hint,
                                 const std::optional<Eigen::Matrix3d>& previous_hand_rotation,
                                 PartClassifier* classifier, StageTimes* ms) {
   Clock::time_point t = Clock::now();
-  HOTRACK_RETURN_IF_ERROR(pipeline_.segment(input_.frame, camera_, options_.input, hint));
+  HOTRACK_RETURN_IF_ERROR(
+      GmmAccess::segment(pipeline_, input_.frame, camera_, options_.input, hint));
   ms->segment += msSince(t);
 
   input_.histograms = nullptr;
@@ -266,7 +268,7 @@ void FrameInputStage::warmUp(PartClassifier* classifier) {
   input_ = FrameInput();
   input_.pipeline = &pipeline_;
   input_.frame = frame.view();
-  if (pipeline_.segment(input_.frame, camera_, options_.input, HandRegionHint()).ok()) {
+  if (GmmAccess::segment(pipeline_, input_.frame, camera_, options_.input, HandRegionHint()).ok()) {
     const PartHistogramView* hist = nullptr;
     if (classifier != nullptr &&
         classifier->classify(classifierInput(std::nullopt), &histograms_).ok()) {

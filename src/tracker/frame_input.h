@@ -52,11 +52,14 @@ struct FrameInput {
 class FrameInputStage {
  public:
   /// Sizes every buffer for the working camera (`reduction` times smaller than the frames),
-  /// so that no frame allocates them.
+  /// so that no frame allocates them. `options` and `working_camera` must be valid
+  /// (TrackerOptions::validate, which Tracker::create calls): run() does not validate them
+  /// again (gmm/unchecked.h).
   void configure(const TrackerOptions& options, const CameraIntrinsics& working_camera,
                  int reduction);
 
-  /// Runs the stage on `full_frame` (validated by the caller at the full camera's size).
+  /// Runs the stage on `full_frame`, validated by the caller at the full camera's size
+  /// (Tracker::track) and not again here.
   /// `hint`: the hand finder's hint (its excluded centres grow with the retries; the caller's
   /// copy is not changed). `previous_hand_rotation`: the last pose's, while tracking (the
   /// classifier picks its viewpoint with it). `has_object`: an object model is set (its
@@ -103,7 +106,7 @@ class FrameInputStage {
   PartHistograms histograms_;
   PartHistogramView histogram_view_;
   std::vector<float> silhouette_, silhouette_scratch_;
-  HandRegionHint hint_;  // the hint with this frame's exclusions
+  HandRegionHint hint_;         // the hint with this frame's exclusions
   int frames_since_check_ = 0;  // tracked frames since the last frame-alone check
   int outscored_checks_ = 0;    // consecutive checks another candidate won
   FrameInput input_;

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "gmm/unchecked.h"
+
 namespace hotrack::internal {
 namespace {
 
@@ -44,12 +46,9 @@ PointCloudShape shapeOf(const DataMixture& data) {
 std::array<double, 3> localExtents(const ObjectShapeSpec& shape) {
   const Eigen::Vector3d size = shape.size_mm;
   switch (shape.shape) {
-    case ObjectShape::kCylinder:
-      return {size.x(), size.x(), size.y()};
-    case ObjectShape::kSphere:
-      return {size.x(), size.x(), size.x()};
-    default:
-      return {size.x(), size.y(), size.z()};
+    case ObjectShape::kCylinder: return {size.x(), size.x(), size.y()};
+    case ObjectShape::kSphere: return {size.x(), size.x(), size.x()};
+    default: return {size.x(), size.y(), size.z()};
   }
 }
 
@@ -127,10 +126,8 @@ double halfExtentAlong(const ObjectShapeSpec& shape, const Eigen::Matrix3d& r,
       const double radial = std::sqrt(local.x() * local.x() + local.y() * local.y());
       return 0.5 * size.x() * radial + 0.5 * size.y() * std::abs(local.z());
     }
-    case ObjectShape::kSphere:
-      return 0.5 * size.x();
-    case ObjectShape::kNone:
-      break;
+    case ObjectShape::kSphere: return 0.5 * size.x();
+    case ObjectShape::kNone: break;
   }
   return 0.0;
 }
@@ -191,16 +188,16 @@ Status computeVisibility(InitWorkspace& ws, const ScenePose& pose) {
   ws.object_gaussians->clear();
   if (ws.object_model != nullptr && !ws.object_model->empty())
     ws.object_model->gaussiansInCamera(pose.object, ws.object_gaussians);
-  return ws.visibility->compute(ws.camera, ws.kinematics->gaussians.data(), kHandNumGaussians,
-                                ws.object_gaussians->data(),
-                                static_cast<int>(ws.object_gaussians->size()),
-                                ws.visibility_options);
+  // The options and the camera were validated once, in Tracker::create.
+  return GmmAccess::computeVisibility(*ws.visibility, ws.camera, ws.kinematics->gaussians.data(),
+                                      kHandNumGaussians, ws.object_gaussians->data(),
+                                      static_cast<int>(ws.object_gaussians->size()),
+                                      ws.visibility_options);
 }
 
 namespace {
 
-Status evaluateHypothesis(InitWorkspace& ws, ScenePose* pose, Optimizer* optimizer,
-                          double* val) {
+Status evaluateHypothesis(InitWorkspace& ws, ScenePose* pose, Optimizer* optimizer, double* val) {
   HOTRACK_RETURN_IF_ERROR(computeVisibility(ws, *pose));
   const EnergyInputs in = workspaceInputs(ws, *pose, *pose);
   if (optimizer != nullptr) {
@@ -243,8 +240,8 @@ bool labelledHandFrame(const DataMixture& data, HandSide side, Eigen::Matrix3d* 
 
 }  // namespace
 
-Status initialiseScene(const InitOptions& options, InitWorkspace& ws,
-                       const RigidPose& object_pose, ScenePose* best, double* best_val) {
+Status initialiseScene(const InitOptions& options, InitWorkspace& ws, const RigidPose& object_pose,
+                       ScenePose* best, double* best_val) {
   const PointCloudShape hand = shapeOf(*ws.hand_data);
   *best_val = std::numeric_limits<double>::infinity();
   if (!hand.valid) return invalidArgument("initialise: no hand data");

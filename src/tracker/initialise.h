@@ -56,8 +56,8 @@ Status searchObjectPose(InitWorkspace& ws, RigidPose* pose);
 
 /// Runs the hypotheses and returns the best pose (the object's from initialObjectPose, or
 /// `object_pose` when there is no object data). Error only when the energies fail.
-Status initialiseScene(const InitOptions& options, InitWorkspace& ws,
-                       const RigidPose& object_pose, ScenePose* best, double* best_val);
+Status initialiseScene(const InitOptions& options, InitWorkspace& ws, const RigidPose& object_pose,
+                       ScenePose* best, double* best_val);
 
 /// Which of the object's local axes a quarter turn may be tried about: those whose other two
 /// extents differ by at least min_difference of the longer (a cylinder's x and y extents are its
@@ -74,10 +74,10 @@ std::array<bool, 3> turnAxes(const ObjectShapeSpec& shape, double min_difference
 /// turn reaches the right one.
 /// Only the axes turnAxes() allows are tried.
 Status turnObjectIfBetter(InitWorkspace& ws, double margin, double min_difference,
-                          const RigidPose& start,
-                          ScenePose* pose, bool* turned);
+                          const RigidPose& start, ScenePose* pose, bool* turned);
 
-/// Fills EnergyInputs' visibility from `ws.visibility` computed at `pose`.
+/// Fills EnergyInputs' visibility from `ws.visibility` computed at `pose`. `ws.camera` and
+/// `ws.visibility_options` must be valid (the tracker validates them once, in create()).
 Status computeVisibility(InitWorkspace& ws, const ScenePose& pose);
 
 }  // namespace hotrack::internal

@@ -15,6 +15,7 @@
 
 #include "energy/combined_terms.h"
 #include "energy/terms.h"
+#include "energy/touch_set.h"
 #include "tracker/frame_input.h"
 #include "tracker/initialise.h"
 #include "tracker/proposal_worker.h"
@@ -94,7 +95,7 @@ struct Tracker::Impl {
   const internal::FrameInputStage* active = &frame_input;
 
   VisibilityMap visibility;
-  TouchSet touches;
+  internal::TouchSet touches;
   HandKinematics kinematics;
   std::vector<IsotropicGaussian> object_gaussians;
 
@@ -223,7 +224,8 @@ void Tracker::Impl::fillInitWorkspace(internal::InitWorkspace* ws) {
   ws->object_gaussians = &object_gaussians;
 }
 
-// Visibility f_i, f̂_i and the touch set at `pose` (§5, §7).
+// Visibility f_i, f̂_i and the touch set at `pose` (§5, §7); options.touch as create()
+// validated it.
 Status Tracker::Impl::visibilityAndTouchesAt(internal::InitWorkspace& ws, const ScenePose& pose) {
   HOTRACK_RETURN_IF_ERROR(internal::computeVisibility(ws, pose));
   return touches.update(hand_model, kinematics, object_gaussians.data(),
@@ -260,9 +262,8 @@ void Tracker::Impl::fillEnergies(Proposal& p) {
   };
   e.alignment = value(p.alignment);
   const AlignmentTerm::Parts& parts = p.alignment.lastParts();
-  p.similarity = parts.data > 0 && parts.model > 0
-                     ? parts.cross / std::sqrt(parts.data * parts.model)
-                     : 0.0;
+  p.similarity =
+      parts.data > 0 && parts.model > 0 ? parts.cross / std::sqrt(parts.data * parts.model) : 0.0;
   e.semantic = value(p.semantic);
   e.joint_limits = value(p.limits);
   e.temporal = value(p.temporal);
@@ -365,8 +366,8 @@ Status Tracker::Impl::measureScale(const ScenePose& best) {
   const double data_length = high[0] + low[0], model_length = model_high - model_low;
   if (!(data_length > 20.0) || !(model_length > 20.0)) return Status();
   const double s0 = hand_model.scale(), step = options.hand_scale_step;
-  const double measured = std::clamp(s0 * data_length / model_length,
-                                     s0 * (1 - step), s0 * (1 + step));
+  const double measured =
+      std::clamp(s0 * data_length / model_length, s0 * (1 - step), s0 * (1 + step));
   const double next = std::clamp(scale_estimate.add(measured), 0.3, 3.0);
   if (std::abs(next - s0) > 1e-6 * s0) {
     HandModelSpec spec = hand_model.spec();
@@ -468,8 +469,8 @@ Status Tracker::Impl::optimiseStage(internal::InitWorkspace& ws, bool has_object
   result->object_turned = false;
   if (has_object && options.object_turns) {
     HOTRACK_RETURN_IF_ERROR(internal::turnObjectIfBetter(
-        ws, options.object_turn_margin, options.object_turn_min_difference, previous.object,
-        &best, &result->object_turned));
+        ws, options.object_turn_margin, options.object_turn_min_difference, previous.object, &best,
+        &result->object_turned));
     if (result->object_turned) {
       // The turn lands the box on its right face but only roughly (its centre is moved along
       // the view by a guess); the chosen proposal's optimiser settles it this frame rather
@@ -499,8 +500,7 @@ Status Tracker::Impl::optimiseStage(internal::InitWorkspace& ws, bool has_object
 Status Tracker::Impl::historyStage(TrackStatus status, int chosen, TrackResult* result) {
   const ScenePose& best = proposals[chosen]->pose;
   result->confidence = std::clamp(proposals[chosen]->similarity, 0.0, 1.0);
-  if (options.estimate_hand_scale && !scale_estimate.frozen() &&
-      status == TrackStatus::kTracked &&
+  if (options.estimate_hand_scale && !scale_estimate.frozen() && status == TrackStatus::kTracked &&
       result->confidence >= options.hand_scale_min_confidence) {
     const Clock::time_point t = Clock::now();
     HOTRACK_RETURN_IF_ERROR(measureScale(best).withContext("hand scale"));
@@ -536,6 +536,8 @@ Status Tracker::Impl::trackFrame(const RgbdFrameView& full_frame, TrackResult* r
   result->proposals = {};
   result->touches = 0;
   result->object_turned = false;
+  // The frame's one check: the stages after it take it as valid (and options as create()
+  // validated them), through the unchecked entry points of gmm/unchecked.h.
   HOTRACK_RETURN_IF_ERROR(
       full_frame.validate(options.camera.width, options.camera.height).withContext("frame"));
   // 1–4: the frame-input stage (the hand found from its last centre while tracking).
@@ -587,6 +589,9 @@ Tracker::Tracker(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Tracker::~Tracker() = default;
 
 Expected<std::unique_ptr<Tracker>> Tracker::create(const TrackerOptions& options) {
+  // Every option, the working camera included, is validated here, once for the tracker's life
+  // (the factories below check their parts again, once each): the frame path calls the
+  // stages' unchecked entry points (gmm/unchecked.h, internal::TouchSet).
   HOTRACK_RETURN_IF_ERROR(options.validate());
   auto impl = std::make_unique<Impl>();
   impl->options = options;
@@ -601,9 +606,7 @@ Expected<std::unique_ptr<Tracker>> Tracker::create(const TrackerOptions& options
   }
   HOTRACK_RETURN_IF_ERROR(impl->build());
   if (options.part_classifier == PartClassifierChoice::kForest) {
-    ForestClassifierOptions forest = options.forest;
-    forest.hand_side = options.hand_side;
-    auto classifier = ForestClassifier::load(forest);
+    auto classifier = ForestClassifier::load(options.forest, options.hand_side);
     if (!classifier) return classifier.status().withContext("tracker.forest");
     impl->classifier = std::move(*classifier);
   }

@@ -18,6 +18,7 @@
 #include "energy/posed_scene.h"
 #include "energy/reference_kernels.h"
 #include "energy/terms.h"
+#include "energy/touch_set.h"
 #include "hotrack/gradient_check.h"
 #include "support/allocation_counter.h"
 
@@ -554,7 +555,9 @@ TEST(SemanticTerm, MatchesLabelsAndCutsOffBeyondRmax) {
   }
 }
 
-// ---- TouchSet ----
+// ---- TouchSet (private, energy/touch_set.h) ----
+
+using internal::TouchSet;
 
 struct TouchFixture {
   HandModel model;
@@ -636,20 +639,22 @@ TEST(TouchSet, AddsKeepsAndReleasesWithHysteresis) {
 }
 
 TEST(TouchSet, RejectsBadOptionsAndNullList) {
+  // The options are checked once, by TouchOptions::validate (Tracker::create); update() takes
+  // them as valid.
+  TouchOptions bad;
+  bad.release_factor = 1.0;
+  Status s = bad.validate();
+  EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
+  EXPECT_TRUE(contains(s.message(), "touch.release_factor = 1")) << s.message();
+  bad.release_factor = std::nan("");
+  EXPECT_TRUE(contains(bad.validate().message(), "touch.release_factor")) << s.message();
+  bad.release_factor = 11;
+  EXPECT_FALSE(bad.validate().ok());
+  EXPECT_TRUE(TouchOptions{}.validate().ok());
   TouchFixture fx;
   TouchSet set;
   fx.place(0.5);
   ASSERT_TRUE(fx.update(&set).ok());
-  TouchOptions bad;
-  bad.release_factor = 1.0;
-  Status s = fx.update(&set, bad);
-  EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
-  EXPECT_TRUE(contains(s.message(), "touch.release_factor = 1")) << s.message();
-  bad.release_factor = std::nan("");
-  EXPECT_TRUE(contains(fx.update(&set, bad).message(), "touch.release_factor")) << s.message();
-  bad.release_factor = 11;
-  EXPECT_FALSE(bad.validate().ok());
-  EXPECT_TRUE(TouchOptions{}.validate().ok());
   s = set.update(fx.model, fx.kin, nullptr, 3);
   EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
   EXPECT_TRUE(contains(s.message(), "object_count = 3")) << s.message();

@@ -34,6 +34,8 @@
 #include <string>
 #include <vector>
 
+#include "energy/touch_set.h"
+
 namespace hotrack::energy_test {
 
 /// Everything EnergyInputs points to for one scene. Held by unique_ptr: inputs() points into it.
@@ -140,13 +142,13 @@ inline std::vector<IsotropicGaussian> objectGaussians(const EnergyScene& scene,
   return scene.object_model.gaussiansInCamera(pose);
 }
 
-/// Touch constraints at the true pose: TouchSet::update's, or (when the fingertips touch
+/// Touch constraints at the true pose: internal::TouchSet::update's, or (when the fingertips touch
 /// nothing) the thumb's and index finger's nearest object Gaussians with t_d = σ_k + σ_l.
 inline Status addTouches(EnergyScene* scene) {
   HandKinematics kin;
   HOTRACK_RETURN_IF_ERROR(scene->hand_model.evaluate(scene->truth.hand, &kin, false));
   const std::vector<IsotropicGaussian> object = objectGaussians(*scene, scene->truth.object);
-  TouchSet set;
+  internal::TouchSet set;
   HOTRACK_RETURN_IF_ERROR(
       set.update(scene->hand_model, kin, object.data(), static_cast<int>(object.size())));
   scene->touches = set.constraints();

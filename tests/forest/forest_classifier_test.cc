@@ -1,5 +1,7 @@
 // The two-layer classifier on hand-made forests whose answers are known: how the layers
 // combine, viewpoint selection, mirroring for a left hand, object pixels, and load errors.
+#include "hotrack/forest_classifier.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -7,7 +9,6 @@
 
 #include "forest/forest.h"
 #include "forest/forest_io.h"
-#include "hotrack/forest_classifier.h"
 #include "support/test_support.h"
 
 namespace hotrack {
@@ -59,16 +60,16 @@ const char* const kFiles[] = {"parts_front.htf", "parts_back.htf", "parts_thumb.
 // hand_arm: always hand (0.8) / arm (0.2); parts_<v>: always part v + 1 (front → palm, back →
 // thumb, thumb side → index, little side → middle), parts_any → ring.
 void writeForests(const std::string& dir, const DecisionTree& hand_arm) {
-  ASSERT_TRUE(internal::saveForest(forestOf(ForestLayer::kHandArm, -1, hand_arm),
-                                   dir + "/hand_arm.htf")
-                  .ok());
+  ASSERT_TRUE(
+      internal::saveForest(forestOf(ForestLayer::kHandArm, -1, hand_arm), dir + "/hand_arm.htf")
+          .ok());
   for (int slot = 0; slot < 5; ++slot) {
     const int viewpoint = slot == 4 ? -1 : slot;
     const int part = slot == 4 ? 5 : slot + 1;
-    ASSERT_TRUE(internal::saveForest(
-                    forestOf(ForestLayer::kParts, viewpoint, constantTree(partOnly(part))),
-                    dir + "/" + kFiles[slot])
-                    .ok());
+    ASSERT_TRUE(
+        internal::saveForest(forestOf(ForestLayer::kParts, viewpoint, constantTree(partOnly(part))),
+                             dir + "/" + kFiles[slot])
+            .ok());
   }
 }
 
@@ -161,9 +162,9 @@ TEST(ForestClassifier, LeftHandUsesTheMirroredFeatures) {
   for (HandSide side : {HandSide::kRight, HandSide::kLeft}) {
     ForestClassifierOptions options;
     options.model_dir = dir.path();
-    options.hand_side = side;
-    auto classifier = ForestClassifier::load(options);
+    auto classifier = ForestClassifier::load(options, side);
     ASSERT_TRUE(classifier.ok());
+    EXPECT_EQ((*classifier)->handSide(), side);
     ASSERT_TRUE((*classifier)->classify(scene.input(), &out).ok());
     const int arm_column = side == HandSide::kRight ? 19 : 10;
     const int hand_column = side == HandSide::kRight ? 10 : 19;
@@ -189,14 +190,14 @@ TEST(ForestClassifier, SetHandSideRereadsMirroredForests) {
   };
   EXPECT_FLOAT_EQ(arm_at(19), 1.0f);
   ASSERT_TRUE((*classifier)->setHandSide(HandSide::kLeft).ok());
-  EXPECT_EQ((*classifier)->options().hand_side, HandSide::kLeft);
+  EXPECT_EQ((*classifier)->handSide(), HandSide::kLeft);
   EXPECT_FLOAT_EQ(arm_at(10), 1.0f);
   EXPECT_FLOAT_EQ(arm_at(19), 0.0f);
   std::filesystem::remove(dir.path() + "/parts_back.htf");
   const Status gone = (*classifier)->setHandSide(HandSide::kRight);
   EXPECT_FALSE(gone.ok());
   EXPECT_NE(gone.message().find("parts_back.htf"), std::string::npos) << gone.message();
-  EXPECT_EQ((*classifier)->options().hand_side, HandSide::kLeft);
+  EXPECT_EQ((*classifier)->handSide(), HandSide::kLeft);
   EXPECT_FLOAT_EQ(arm_at(10), 1.0f);
 }
 
@@ -208,10 +209,10 @@ TEST(ForestClassifier, SetHandSideRereadsMirroredForests) {
 // probe "up" stays on the bar in the image's axes and leaves it when up is turned to point down.
 TEST(ForestClassifier, TheForearmFrameFallsBackToTheBorderThenThePreviousPose) {
   hotrack_test::TempDir dir("forest_classifier_frame");
-  ASSERT_TRUE(internal::saveForest(forestOf(ForestLayer::kHandArm, -1,
-                                            constantTree({0.0f, 0.0f, 1.0f})),
-                                   dir.path() + "/hand_arm.htf")
-                  .ok());
+  ASSERT_TRUE(
+      internal::saveForest(forestOf(ForestLayer::kHandArm, -1, constantTree({0.0f, 0.0f, 1.0f})),
+                           dir.path() + "/hand_arm.htf")
+          .ok());
   DecisionTree up;
   up.ux = {0, 0, 0}, up.uy = {-37.5f, 0, 0}, up.vx = {0, 0, 0}, up.vy = {0, 0, 0};
   up.threshold = {1000.0f, 0, 0};
@@ -242,7 +243,7 @@ TEST(ForestClassifier, TheForearmFrameFallsBackToTheBorderThenThePreviousPose) {
     EXPECT_TRUE((*classifier)->classify(in, &out).ok());
     const float* b = out.pixel(19, 19);
     return b[int(PartLabel::kThumb)] > b[int(PartLabel::kPalm)] ? PartLabel::kThumb
-                                                               : PartLabel::kPalm;
+                                                                : PartLabel::kPalm;
   };
   // Not on the border, no previous pose: the image's axes (up is up), the probe stays on.
   EXPECT_EQ(partAtTheBottom(5, std::nullopt), PartLabel::kPalm);
@@ -250,8 +251,8 @@ TEST(ForestClassifier, TheForearmFrameFallsBackToTheBorderThenThePreviousPose) {
   EXPECT_EQ(partAtTheBottom(0, std::nullopt), PartLabel::kThumb);
   // The previous pose's hand axis (its y, wrist to fingers): identity points down the image.
   EXPECT_EQ(partAtTheBottom(5, Eigen::Matrix3d::Identity()), PartLabel::kThumb);
-  EXPECT_EQ(partAtTheBottom(5, Eigen::Matrix3d(Eigen::AngleAxisd(3.14159265358979,
-                                                                 Eigen::Vector3d::UnitZ()))),
+  EXPECT_EQ(partAtTheBottom(
+                5, Eigen::Matrix3d(Eigen::AngleAxisd(3.14159265358979, Eigen::Vector3d::UnitZ()))),
             PartLabel::kPalm);
 }
 
@@ -287,6 +288,12 @@ TEST(ForestClassifier, LoadErrorsNameTheFile) {
   auto bad = ForestClassifier::load(options);
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.status().message().find("forest.threads"), std::string::npos);
+
+  options.threads = 2;
+  auto bad_side = ForestClassifier::load(options, static_cast<HandSide>(7));
+  ASSERT_FALSE(bad_side.ok());
+  EXPECT_NE(bad_side.status().message().find("hand side"), std::string::npos)
+      << bad_side.status().message();
 }
 
 TEST(ForestClassifier, BadInputGivesAnErrorAndStaysUsable) {

@@ -124,11 +124,8 @@ TEST(ShippedForests, AHandTurnedAQuarterInTheImageGetsTheSameParts) {
 // A left hand is a right hand mirrored: the mirrored image classified for a left hand gives the
 // right hand's parts, pixel for pixel (the mirror is exact: x → W − 1 − x, cx → W − 1 − cx).
 TEST(ShippedForests, AMirroredImageOfALeftHandGetsTheSameParts) {
-  ForestClassifierOptions right_options;
-  auto right = ForestClassifier::load(right_options);
-  ForestClassifierOptions left_options;
-  left_options.hand_side = HandSide::kLeft;
-  auto left = ForestClassifier::load(left_options);
+  auto right = ForestClassifier::load(ForestClassifierOptions(), HandSide::kRight);
+  auto left = ForestClassifier::load(ForestClassifierOptions(), HandSide::kLeft);
   ASSERT_TRUE(right.ok() && left.ok());
   TrainingSetOptions options;
   options.count = 20;
