@@ -33,13 +33,19 @@ elseif(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(hotrack_example_flags INTERFACE -Wall -Wextra -Wpedantic)
 endif()
 
-# hotrack_add_example(<name> <sources...> [LINK <targets...>]): an example program in the
-# build tree's examples/ (or the subfolder of the calling CMakeLists.txt).
+# hotrack_add_example(<name> <sources...> [INSTALL] [LINK <targets...>]): an example program in
+# the build tree's examples/ (or the subfolder of the calling CMakeLists.txt). INSTALL: a tool a
+# user runs (the colour picker, the OpenNI2 programs), installed into bin/ beside `hotrack`.
+include(GNUInstallDirs)
 function(hotrack_add_example name)
-  cmake_parse_arguments(ARG "" "" "LINK" ${ARGN})
+  cmake_parse_arguments(ARG "INSTALL" "" "LINK" ${ARGN})
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE hotrack::hotrack hotrack_example_flags ${ARG_LINK})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  if(ARG_INSTALL)
+    set_target_properties(${name} PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+    install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endif()
 endfunction()
 
 # The examples parse their options with CLI11 (Debian libcli11-dev, header only), as the hotrack
@@ -58,7 +64,7 @@ endif()
 # The colour picker shows a window when it can: it needs OpenCV's highgui.
 find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs highgui)
 if(OpenCV_FOUND AND HOTRACK_EXAMPLES_CLI11_DIR)
-  hotrack_add_example(color_picker color_picker/main.cc
+  hotrack_add_example(color_picker color_picker/main.cc INSTALL
                       LINK opencv_core opencv_imgproc opencv_imgcodecs opencv_highgui)
   target_include_directories(color_picker PRIVATE ${HOTRACK_EXAMPLES_CLI11_DIR})
 else()

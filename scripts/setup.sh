@@ -14,6 +14,10 @@ packages=(
   libcli11-dev
   libhwy-dev
   zlib1g-dev  # crc32 of the forest files and PNG headers
+  abigail-tools  # abidw/abidiff: the ABI check (scripts/abi-check.sh, ctest packaging/abi_check)
+  xz-utils  # the ABI baseline in abi/ is xz-compressed
+  clang libclang-rt-14-dev  # libFuzzer, AddressSanitizer and UBSan runtimes: scripts/check.sh asan
+  libtsan2  # gcc's ThreadSanitizer runtime: scripts/check.sh tsan
   nlohmann-json3-dev  # summary.json and eval --json; tinygltf's JSON parser
   libtinygltf-dev  # tiny_gltf.h: the skinned glTF hand mesh (src/sim/mesh_hand.cc)
   libopenni2-dev  # the OpenNI2 capture example (examples/openni2), optional for the library

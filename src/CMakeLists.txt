@@ -40,10 +40,18 @@ if(HOTRACK_CLANG_TIDY_COMMAND)
   set_target_properties(hotrack_objects PROPERTIES CXX_CLANG_TIDY "${HOTRACK_CLANG_TIDY_COMMAND}")
 endif()
 
+# Debug information in the library's objects (not in its code: -g changes no instruction), so
+# that the ABI check (scripts/abi-check.sh, ctest packaging/abi_check) can read the public
+# types' layout from libhotrack.so. `cmake --install <dir> --strip` leaves it out of an install.
+option(HOTRACK_ABI_DEBUG_INFO "Compile the library with -g for the ABI check" ON)
+if(HOTRACK_ABI_DEBUG_INFO AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(hotrack_objects PRIVATE -g)
+endif()
+
 add_library(hotrack SHARED $<TARGET_OBJECTS:hotrack_objects>)
 add_library(hotrack::hotrack ALIAS hotrack)
 # The SONAME carries the ABI version (docs/api.md, "Version"): the major version from 1.0 on,
-# MAJOR.MINOR before it, when every minor version may break the ABI (libhotrack.so.0.2).
+# MAJOR.MINOR before it, when every minor version may break the ABI (libhotrack.so.0.3).
 if(PROJECT_VERSION_MAJOR EQUAL 0)
   set(HOTRACK_SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 else()

@@ -43,9 +43,9 @@ else()
   target_include_directories(hotrack_openni2 PUBLIC ${CLI11_INCLUDE_DIR})
 endif()
 
-hotrack_add_example(track_openni2 track_main.cc
+hotrack_add_example(track_openni2 track_main.cc INSTALL
                     LINK hotrack_openni2 opencv_highgui opencv_imgcodecs)
-hotrack_add_example(openni2_record record_main.cc LINK hotrack_openni2)
+hotrack_add_example(openni2_record record_main.cc INSTALL LINK hotrack_openni2)
 
 if(NOT HOTRACK_EXAMPLES_WITH_TESTS)
   return()

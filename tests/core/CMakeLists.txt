@@ -7,7 +7,7 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set(_nodiscard_command ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -Wall -Werror
       -I${PROJECT_SOURCE_DIR}/include -I${PROJECT_BINARY_DIR}/include
       ${CMAKE_CURRENT_SOURCE_DIR}/nodiscard_check.cc)
-  # GCC: "ignoring returned value of type 'hotrack::v0_2::Status', declared with attribute
+  # GCC: "ignoring returned value of type 'hotrack::v0_3::Status', declared with attribute
   # 'nodiscard'"; Clang: "ignoring return value of function declared with 'nodiscard' attribute"
   # (whose note names the type).
   foreach(_kind Status Expected)

@@ -33,7 +33,8 @@ set_tests_properties(packaging/add_subdirectory PROPERTIES LABELS packaging TIME
 
 # The installed tree holds the public headers and nothing private.
 add_test(NAME packaging/installed_files
-  COMMAND ${CMAKE_COMMAND} -DPREFIX=${_prefix} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_installed.cmake)
+  COMMAND ${CMAKE_COMMAND} -DPREFIX=${_prefix} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_installed.cmake)
 set_tests_properties(packaging/installed_files PROPERTIES FIXTURES_REQUIRED hotrack_installed
   LABELS packaging)
 
@@ -59,3 +60,26 @@ add_test(NAME packaging/pkg_config
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_pkg_config.cmake)
 set_tests_properties(packaging/pkg_config PROPERTIES FIXTURES_REQUIRED hotrack_installed
   LABELS packaging)
+
+# The ABI rule of docs/api.md ("Version"), with libabigail (scripts/abi-check.sh): the library
+# just built against the last release's ABI (abi/, made by scripts/abi-dump.sh), and the
+# checker itself against three small libraries, so that it is known to fail when it should.
+# The last release, whose ABI abi/ holds; a release adds its own file and moves this on.
+set(HOTRACK_ABI_BASELINE 0.2.0)
+find_program(HOTRACK_ABIDIFF abidiff)
+find_program(HOTRACK_ABIDW abidw)
+if(HOTRACK_ABIDIFF AND HOTRACK_ABIDW AND HOTRACK_ABI_DEBUG_INFO)
+  add_test(NAME packaging/abi_checker
+    COMMAND ${CMAKE_COMMAND} -DCHECKER=${PROJECT_SOURCE_DIR}/scripts/abi-check.sh
+      -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/abi -DBINARY_DIR=${CMAKE_CURRENT_BINARY_DIR}/abi
+      -DCXX=${CMAKE_CXX_COMPILER} -P ${CMAKE_CURRENT_SOURCE_DIR}/abi/run_abi_checker.cmake)
+  set_tests_properties(packaging/abi_checker PROPERTIES LABELS packaging)
+  add_test(NAME packaging/abi_check
+    COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/abi-check.sh
+      ${PROJECT_SOURCE_DIR}/abi/libhotrack-${HOTRACK_ABI_BASELINE}.abi.xz $<TARGET_FILE:hotrack>
+      ${PROJECT_SOURCE_DIR}/include/hotrack)
+  set_tests_properties(packaging/abi_check PROPERTIES LABELS packaging)
+else()
+  message(STATUS "hotrack: abidiff/abidw not found or HOTRACK_ABI_DEBUG_INFO off: no ABI check "
+                 "(scripts/setup.sh installs abigail-tools)")
+endif()

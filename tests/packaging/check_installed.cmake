@@ -35,4 +35,16 @@ string(REGEX MATCH "SONAME[^\n]*\\[libhotrack\\.so\\.[0-9]+(\\.[0-9]+)?\\]" sona
 if(NOT soname)
   message(FATAL_ERROR "libhotrack has no versioned SONAME:\n${dyn}")
 endif()
-message("installed: ${_libs}; ${soname}")
+# The tools a user runs are installed beside the library: the CLI, and the examples that are
+# tools (the colour picker, the OpenNI2 programs) whenever this build made them.
+foreach(tool bin/hotrack examples/color_picker examples/openni2/track_openni2
+             examples/openni2/openni2_record)
+  get_filename_component(_name ${tool} NAME)
+  if(EXISTS ${BUILD_DIR}/${tool} AND NOT EXISTS ${PREFIX}/bin/${_name})
+    message(FATAL_ERROR "${BUILD_DIR}/${tool} was built but ${PREFIX}/bin/${_name} is not installed")
+  endif()
+  if(EXISTS ${PREFIX}/bin/${_name})
+    list(APPEND _tools ${_name})
+  endif()
+endforeach()
+message("installed: ${_libs}; ${soname}; tools: ${_tools}")
