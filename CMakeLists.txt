@@ -23,6 +23,7 @@ option(HOTRACK_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" ${H
 option(HOTRACK_BUILD_TOOLS "Build the hotrack command-line tool" ${HOTRACK_IS_TOP_LEVEL})
 option(HOTRACK_BUILD_EXAMPLES "Build the examples" ${HOTRACK_IS_TOP_LEVEL})
 option(HOTRACK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HOTRACK_SANITIZE_THREAD "Build with ThreadSanitizer (not with HOTRACK_SANITIZE)" OFF)
 option(HOTRACK_CLANG_TIDY "Run clang-tidy on the library sources when it is found" OFF)
 
 if(HOTRACK_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

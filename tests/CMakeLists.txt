@@ -1,4 +1,6 @@
 find_package(GTest REQUIRED)
+# HOTRACK_FUZZ and hotrack_add_fuzzer(), for the libFuzzer targets (off by default).
+include(HotrackFuzz)
 
 # hotrack_add_module_tests(<module> LINK <target>): one executable per tests/<module>/*_test.cc,
 # registered with ctest as "<module>/<file name>" (e.g. io/sequence_test). One ctest entry per
@@ -42,6 +44,12 @@ foreach(module core io eval model gmm segmentation sim energy optim classify for
 endforeach()
 
 add_subdirectory(packaging)
+
+# libFuzzer targets for the readers of outside data and for track() (listed in
+# tests/fuzz/CMakeLists.txt; docs/building.md, "Fuzz targets"): clang with -DHOTRACK_FUZZ=ON only.
+if(HOTRACK_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 # The accuracy run on the six full-length generated sequences with every ablation
 # (scripts/accuracy.sh, docs/accuracy.md): minutes of work, so it carries the label "long" and

@@ -21,7 +21,7 @@ struct DepthImageView {
   const std::uint16_t* data = nullptr;
   int width = 0;
   int height = 0;
-  std::size_t stride_bytes = 0;  ///< bytes from one row to the next; 0 means width · 2
+  std::size_t stride_bytes = 0;  ///< bytes from one row to the next, even; 0 means width · 2
 
   std::size_t strideBytes() const { return stride_bytes ? stride_bytes : std::size_t(width) * 2; }
   const std::uint16_t* row(int y) const {
@@ -52,7 +52,8 @@ struct HOTRACK_EXPORT RgbdFrameView {
   std::int64_t index = -1;       ///< frame number within its stream; -1 when unknown
 
   /// ok, or an error naming what is wrong: a null or empty depth image, a non-positive scale,
-  /// a stride smaller than a row, a colour image of a different size than the depth image.
+  /// a stride smaller than a row, an odd depth stride or a depth image that does not start
+  /// 2-byte aligned, a colour image of a different size than the depth image.
   Status validate() const;
   /// Same, and the size must equal width × height (e.g. the camera's).
   Status validate(int expected_width, int expected_height) const;

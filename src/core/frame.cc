@@ -1,6 +1,7 @@
 #include "hotrack/frame.h"
 
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 namespace hotrack {
@@ -14,6 +15,13 @@ Status RgbdFrameView::validate() const {
   if (depth.stride_bytes != 0 && depth.stride_bytes < std::size_t(depth.width) * 2)
     return invalidArgument("frame depth stride " + std::to_string(depth.stride_bytes) +
                            " bytes is shorter than a row of " + std::to_string(depth.width * 2));
+  // Rows of 16-bit values are read as such: an odd stride (or start) would misalign every
+  // other row (undefined behaviour, found by tests/fuzz/tracker_fuzz.cc).
+  if (depth.stride_bytes % 2 != 0)
+    return invalidArgument("frame depth stride " + std::to_string(depth.stride_bytes) +
+                           " bytes is odd: rows of 16-bit depth must start 2-byte aligned");
+  if (reinterpret_cast<std::uintptr_t>(depth.data) % alignof(std::uint16_t) != 0)
+    return invalidArgument("frame depth image does not start 2-byte aligned");
   if (!std::isfinite(depth_scale_mm) || depth_scale_mm <= 0)
     return invalidArgument("frame depth_scale_mm = " + std::to_string(depth_scale_mm) +
                            ": must be > 0");

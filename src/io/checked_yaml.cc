@@ -51,6 +51,64 @@ int lineOfOversizedInteger(const std::string& text, std::string* literal) {
   return 0;
 }
 
+// OpenCV 4.6's YAML parser loops forever on some malformed streams (found by the fuzz target
+// tests/fuzz/hand_model_fuzz.cc): after the first document ends before the text does, its
+// search for the next one does not advance past a '-' that does not start "---"
+// (persistence_yml.cpp, YAMLParser::parse). The first document ends early at a line indented
+// less than its first line of content ("%YAML:1.0\n a: 1\n-x\n-" hangs; a '%' line counts),
+// at a "..." or a "---" line ("%YAML:1.0\na: 1\n...\n-", "%YAML:1.0\n - a\n---\n - x"), and
+// content on the "---" line itself sets the indentation ("%YAML:1.0\n---  a: 1\n-x\n-").
+// None of it occurs in a file this library reads (one document: directives and "---" on lines
+// of their own, then the content), so such a text is refused before it is parsed: ok, or a
+// parse error naming the line. Blank lines and comments are not counted.
+Status checkDocumentLayout(const std::string& path, const std::string& text,
+                           const std::string& what) {
+  std::size_t first_indent = std::string::npos;  // of the first line of content
+  int first_line = 0;
+  int end_marker_line = 0;  // the line of a "..." (the end of the document), or 0
+  int line = 0;
+  const auto refuse = [&](const std::string& why) {
+    return parseError(path + " line " + std::to_string(line) + ": " + why + ": not a " + what);
+  };
+  for (std::size_t start = 0; start < text.size();) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    ++line;
+    const std::size_t content = text.find_first_not_of(" \t\r", start);
+    const std::size_t at = content < end ? content : end;
+    const std::size_t indent = at - start;
+    const auto startsWith = [&](const char* s) {
+      return text.compare(at, std::char_traits<char>::length(s), s) == 0;
+    };
+    const bool content_line = at != end && text[at] != '#';
+    start = end + 1;
+    if (!content_line) continue;
+    if (first_indent == std::string::npos) {  // before the content: directives and "---"
+      if (indent == 0 && text[at] == '%') continue;
+      if (startsWith("---")) {
+        const std::size_t after = text.find_first_not_of(" \t\r", at + 3);
+        if (after < end && text[after] != '#') return refuse("content on the '---' line");
+        continue;
+      }
+    }
+    if (end_marker_line != 0)
+      return refuse("content after the end of the document ('...' on line " +
+                    std::to_string(end_marker_line) + ")");
+    if (startsWith("...")) {
+      end_marker_line = line;
+    } else if (first_indent == std::string::npos) {
+      first_indent = indent;
+      first_line = line;
+    } else if (startsWith("---")) {
+      return refuse("a second document");
+    } else if (indent < first_indent) {
+      return refuse("indented less than the first line of content (line " +
+                    std::to_string(first_line) + ")");
+    }
+  }
+  return Status();
+}
+
 }  // namespace
 
 namespace {
@@ -70,6 +128,7 @@ Status checkYamlText(const std::string& path, const std::string& text, const std
   const bool json = text[first] == '{';
   if (text.find('\0') != std::string::npos)
     return parseError(path + ": holds NUL bytes, not a YAML or JSON text file");
+  if (!json) HOTRACK_RETURN_IF_ERROR(checkDocumentLayout(path, text, what));
   {
     std::string literal;
     if (const int line = lineOfOversizedInteger(text, &literal))

@@ -28,7 +28,9 @@ inline constexpr std::size_t kYamlFileMaxBytes = 1 << 20;
 /// ok, or a parse error naming `path` when `text` is larger than kYamlFileMaxBytes, is XML, or
 /// holds a NUL byte or an integer that does not fit 32 bits (OpenCV 4.6 wraps those silently:
 /// 4294967298 reads as 2), or may nest deeper than the bounds (flow brackets 64 deep; 512 nesting tokens — indentation,
-/// "- " and "key:" — on one line). Conservative: counts tokens outside quotes and comments.
+/// "- " and "key:" — on one line), or (YAML) has a line indented less than its first line of
+/// content or content after a "..." end-of-document line (OpenCV 4.6's YAML parser can loop
+/// forever on either). Conservative: counts tokens outside quotes and comments.
 /// `what` names the kind of file in messages, e.g. "hand model file".
 Status checkYamlText(const std::string& path, const std::string& text, const std::string& what);
 

@@ -105,6 +105,27 @@ TEST(RgbdFrameView, RejectsAStrideShorterThanARow) {
   EXPECT_TRUE(v.validate().ok());
 }
 
+// 16-bit rows at odd byte offsets would be read misaligned (undefined behaviour; found by
+// tests/fuzz/tracker_fuzz.cc, regression inputs corpus/tracker/crash-*-depth*).
+TEST(RgbdFrameView, RejectsAnOddDepthStrideOrAMisalignedDepthImage) {
+  const Images img(8, 6);
+  std::vector<std::uint16_t> padded(std::size_t(9) * 6 + 1);
+  RgbdFrameView v = img.view(false);
+  v.depth.data = padded.data();
+  v.depth.stride_bytes = 17;  // a row is 16 bytes
+  hotrack::Status s = v.validate();
+  EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
+  EXPECT_TRUE(contains(s.message(), "stride 17 bytes is odd")) << s.message();
+  v.depth.stride_bytes = 18;
+  EXPECT_TRUE(v.validate().ok());
+
+  v.depth.data = reinterpret_cast<const std::uint16_t*>(
+      reinterpret_cast<const unsigned char*>(padded.data()) + 1);
+  s = v.validate();
+  EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
+  EXPECT_TRUE(contains(s.message(), "2-byte aligned")) << s.message();
+}
+
 TEST(RgbdFrameView, RejectsAColourStrideShorterThanARow) {
   const Images img(8, 6);
   RgbdFrameView v = img.view(true);

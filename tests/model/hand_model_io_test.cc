@@ -296,6 +296,35 @@ TEST(HandModelFile, DeeplyNestedFilesAreRejectedWithoutCrashing) {
   }
 }
 
+// OpenCV 4.6's YAML parser loops forever when the first document ends before the text and a
+// '-' that does not start "---" follows (found by tests/fuzz/hand_model_fuzz.cc; regression
+// inputs tests/fuzz/corpus/*/crash-yaml-parser-hang-*). load() refuses such text unparsed.
+TEST(HandModelFile, FilesThatWouldHangTheYamlParserAreRejected) {
+  TempDir dir("hand_model_hang");
+  struct Case {
+    const char* file;
+    const char* text;
+    const char* expected;
+  };
+  const Case cases[] = {
+      {"indent.yaml", "%YAML:1.0\n m: 1\n-}\n-", "line 3: indented less than the first line"},
+      {"percent.yaml", "%YAML:1.0\n a: 1\n%xy\n - b\n", "line 3: indented less"},
+      {"end.yaml", "%YAML:1.0\nformat_version: 1\n...\n-", "line 4: content after the end"},
+      {"end_first.yaml", "%YAML:1.0\n---\n...%0.5,{\n-- '", "line 4: content after the end"},
+      {"second.yaml", "%YAML:1.0\n - a\n---\n - x\n", "line 3: a second document"},
+      {"dashes.yaml", "%YAML:1.0\n---  a: 1\n-x\n-", "line 2: content on the '---' line"},
+  };
+  for (const Case& c : cases) {
+    const std::string path = dir.file(c.file);
+    writeTextFile(path, c.text);
+    Expected<HandModel> m = HandModel::load(path);
+    ASSERT_FALSE(m.ok()) << c.file;
+    EXPECT_EQ(m.status().code(), StatusCode::kParseError) << c.file;
+    EXPECT_NE(m.status().message().find(c.expected), std::string::npos)
+        << c.file << ": " << m.status().message();
+  }
+}
+
 TEST(HandModelFile, TheNestingBoundAcceptsRealFiles) {
   TempDir dir("hand_model_bound");
   // A JSON model on one line (minified) and a YAML model with brackets in comments and quotes.

@@ -1,0 +1,5 @@
+%YAML:1.0
+format_version: 1
+...
+-x
+-
