@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The suite's sanitizer stage (issue 21 §12), run by scripts/test.sh after the Release suite:
+# The suite's sanitizer stage (issue 21 §12), run by HOTRACK_CHECK=1 scripts/test.sh after the
+# Release suite (off by default, so CI does not run it: docs/building.md gives the times):
 #   asan: clang, AddressSanitizer + UndefinedBehaviorSanitizer (-O1 -g, errors fatal; the library
 #         with libFuzzer's coverage too, so that the fuzz targets reuse its objects): every
 #         reader's fuzz target (tests/fuzz, tests/forest/fuzz) for a short seeded run, and the
